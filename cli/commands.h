@@ -1,0 +1,18 @@
+#pragma once
+// The subcommands of `isbs`. Each registers its options on the parent app and
+// returns the function that runs it (its exit code).
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace isbs::cli {
+
+using Command = std::function<int()>;
+
+Command add_simulate(CLI::App& app);
+Command add_params(CLI::App& app);
+Command add_size(CLI::App& app);
+Command add_bench(CLI::App& app);
+
+}  // namespace isbs::cli

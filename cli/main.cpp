@@ -1,0 +1,46 @@
+// isbs — fault injection and reliability analysis of the integrated self-powered
+// brake system. Exit codes: 0 success, 2 bad input, 1 any other failure.
+
+#include <iostream>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "input_error.h"
+#include "version.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"isbs: fault-injection and reliability analysis of the integrated self-powered brake system"};
+    app.set_version_flag("--version", std::string("isbs ") + ISBS_VERSION + " (" + ISBS_GIT_COMMIT + ")");
+    app.require_subcommand(1);
+
+    std::map<CLI::App*, isbs::cli::Command> commands;
+    const auto add = [&](const char* name, const char* doc, auto adder) {
+        CLI::App* command = app.add_subcommand(name, doc);
+        commands[command] = adder(*command);
+    };
+    add("simulate", "simulate one landing and print its result", isbs::cli::add_simulate);
+    add("params", "print the parameter table: key, unit, default, allowed range, doc", isbs::cli::add_params);
+    add("size", "size pump and accumulator by the paper's method and check the scenario", isbs::cli::add_size);
+    add("bench", "time landings and print landings per second", isbs::cli::add_bench);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        const int code = app.exit(error);
+        return code == 0 ? 0 : 2;
+    }
+
+    try {
+        for (auto& [command, run] : commands)
+            if (command->parsed()) return run();
+    } catch (const isbs::InputError& error) {
+        std::cerr << "isbs: error: " << error.what() << '\n';
+        return 2;
+    } catch (const std::exception& error) {
+        std::cerr << "isbs: failed: " << error.what() << '\n';
+        return 1;
+    }
+    return 1;
+}

@@ -1,0 +1,32 @@
+#pragma once
+// The one exception type for bad user input: a message in domain words plus the
+// place it came from. The CLI prints it as one line and exits with code 2.
+
+#include <stdexcept>
+#include <string>
+
+namespace isbs {
+
+struct InputLocation {
+    std::string file;   ///< empty: the command line
+    int line = 0;       ///< 0: unknown
+    std::string key;    ///< parameter key or option name, may be empty
+};
+
+class InputError : public std::runtime_error {
+public:
+    InputError(InputLocation where, const std::string& message);
+
+    const InputLocation& where() const { return where_; }
+    const std::string& message() const { return message_; }
+
+    /// The same error with a file (and line) attached, as it travels up.
+    InputError at(const std::string& file, int line) const;
+
+private:
+    static std::string format(const InputLocation& where, const std::string& message);
+    InputLocation where_;
+    std::string message_;
+};
+
+}  // namespace isbs

@@ -1,0 +1,150 @@
+#pragma once
+// The model's parameters as plain data, SI units (MODEL.md §7).
+//
+// Field values come only from the parameter table (parameter_table.h): the
+// table's defaults, then a scenario file, then `--set` overrides. Nothing else in
+// the code holds a parameter value.
+
+namespace isbs {
+
+struct Environment {
+    double gravity_mps2;
+    double air_density_kgpm3;
+};
+
+struct Aircraft {
+    double mass_kg;            ///< mass carried by the braked wheel
+    double wing_area_m2;       ///< wing area share of that wheel
+    double drag_coefficient;   ///< C_D during the ground roll
+    double lift_coefficient;   ///< C_L during the ground roll
+    double rolling_f0;         ///< rolling resistance, constant part
+    double rolling_f1_spm;     ///< rolling resistance, speed part [s/m]
+    double fixed_load_n;       ///< fixed vertical load (test bench); 0: M g − F_L
+};
+
+struct Wheel {
+    double radius_m;
+    double inertia_kgm2;
+    double slip_speed_floor_mps;  ///< s = (v − ωR)/max(v, floor)
+};
+
+/// Magic-formula coefficients μ(s) = D sin(C atan(B s − E (B s − atan(B s)))).
+struct TyreRunway {
+    double B, C, D, E;
+};
+
+struct Brake {
+    double torque_gain_nmpa;   ///< k_T = f_c R_b A_b N_f
+    double return_pressure_pa;
+    double omega_eps_radps;    ///< friction regularisation speed
+};
+
+struct Pump {
+    double displacement_m3prev;
+    double gear_ratio;
+    double eta_volumetric;
+    double eta_mechanical;
+    double set_pressure_pa;
+    double regulation_band_pa;
+    double swash_time_constant_s;
+};
+
+struct Relief {
+    double crack_pressure_pa;
+    double gain_m3pspa;
+};
+
+struct Supply {
+    double line_volume_m3;
+    double initial_pressure_pa;
+};
+
+struct Fluid {
+    double bulk_modulus_pa;
+};
+
+struct Accumulator {
+    double gas_volume_m3;      ///< V0, gas volume at precharge
+    double precharge_pa;       ///< p0
+    double polytropic_exponent;
+};
+
+struct Servo {
+    double pilot_leak_m3pspa;
+    double flow_gain_m3pssqrtpa;
+    double time_constant_s;
+    double feedback_gain;
+    double feedback_reference_pa;
+    double orifice_eps_pa;
+};
+
+struct Actuator {
+    double volume_m3;
+    double gap_volume_m3;
+    double contact_pressure_pa;
+    double compliance_m3ppa;
+    double leak_m3pspa;
+    double contact_width_pa;
+};
+
+struct ControllerParameters {
+    double period_s;
+    double brake_speed_mps;
+    double slip_ref;
+    double q1, q2, r;          ///< LQR weights Q = diag(q1, q2), R = r
+    double integral_limit;     ///< |z| clamp
+    double pressure_command_max_pa;
+    double antiskid_off_speed_mps;
+    double hold_pressure_pa;
+    double brake_start_time_s; ///< < 0: start braking by speed
+};
+
+struct RunParameters {
+    double touchdown_speed_mps;
+    double stop_speed_mps;
+    double max_time_s;
+    double hold_speed_time_s;  ///< test-bench drum: v reset to v0 at ticks before this
+};
+
+/// Thresholds that define the reported per-landing metrics (MODEL.md §9).
+struct MetricParameters {
+    double lock_slip;                  ///< a wheel counts as locked at slip ≥ this
+    double accumulator_supply_max_speed_mps;
+    double accumulator_supply_pressure_pa;
+};
+
+/// The design case of the sizing method (MODEL.md §8, paper §3).
+struct SizingParameters {
+    double stop_time_s;                ///< T of the uniform deceleration from v0
+    double brake_flow_m3ps;            ///< rated (mean) brake-actuator flow Q_b
+    double min_pressure_pa;            ///< lowest accumulator pressure allowed
+};
+
+/// Step-size control of the integrator.
+struct SolverParameters {
+    double rtol;                       ///< relative tolerance
+    double atol_fraction;              ///< absolute tolerance as a fraction of each state's scale
+    double jacobian_max_age;           ///< steps a Jacobian is reused for (W-method)
+};
+
+struct Parameters {
+    Environment env;
+    Aircraft aircraft;
+    Wheel wheel;
+    TyreRunway runway;
+    Brake brake;
+    Pump pump;
+    Relief relief;
+    Supply supply;
+    Fluid fluid;
+    Accumulator accumulator;
+    Servo servo;
+    Actuator actuator;
+    ControllerParameters controller;
+    RunParameters run;
+    MetricParameters metrics;
+    SizingParameters sizing;
+    SolverParameters solver;
+};
+
+}  // namespace isbs

@@ -1,0 +1,31 @@
+#pragma once
+// Time-series CSV of one landing: time, every state, slip, brake torque, pump flow
+// and pressure command, every `decimation`-th tick and always the last one.
+
+#include <ostream>
+
+#include "tick_observer.h"
+
+namespace isbs {
+
+class TraceWriter : public TickObserver {
+public:
+    TraceWriter(std::ostream& out, long decimation);
+    void on_tick(const TickSample& sample) override;
+    /// Writes the last tick if decimation skipped it; call once the landing is done.
+    void finish();
+
+private:
+    void write_row(const TickSample& sample);
+
+    std::ostream& out_;
+    long decimation_;
+    long tick_ = 0;
+    bool last_written_ = false;
+    double last_time_s_ = 0;
+    State last_state_ = State::Zero();
+    PlantOutputs last_outputs_;
+    ControllerCommand last_command_;
+};
+
+}  // namespace isbs

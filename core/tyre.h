@@ -1,0 +1,29 @@
+#pragma once
+// Tyre–runway friction (MODEL.md §2): the magic formula, shared by the plant and
+// the controller's nominal model.
+
+#include <cmath>
+
+#include "parameters.h"
+
+namespace isbs {
+
+/// μ(s) = D sin(C atan(B s − E (B s − atan(B s)))).
+inline double magic_formula(const TyreRunway& c, double slip) {
+    const double bs = c.B * slip;
+    return c.D * std::sin(c.C * std::atan(bs - c.E * (bs - std::atan(bs))));
+}
+
+/// Aerodynamic dynamic pressure q = ½ ρ v² [Pa].
+inline double dynamic_pressure_pa(const Environment& env, double speed_mps) {
+    return 0.5 * env.air_density_kgpm3 * speed_mps * speed_mps;
+}
+
+/// Vertical tyre load: the fixed load where the scenario has one, else max(0, M g − q C_L S) [N].
+inline double vertical_load_n(const Parameters& p, double speed_mps) {
+    if (p.aircraft.fixed_load_n > 0) return p.aircraft.fixed_load_n;
+    const double lift_n = dynamic_pressure_pa(p.env, speed_mps) * p.aircraft.lift_coefficient * p.aircraft.wing_area_m2;
+    return std::fmax(0.0, p.aircraft.mass_kg * p.env.gravity_mps2 - lift_n);
+}
+
+}  // namespace isbs

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs every Debian package isbs needs to build, test and benchmark.
+# Idempotent; the machines run as root. Nothing is downloaded at build time.
+set -euo pipefail
+
+packages=(
+  build-essential cmake git
+  libeigen3-dev libboost-dev libboost-math-dev
+  catch2 libbenchmark-dev
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
+  librandom123-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
