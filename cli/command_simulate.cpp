@@ -66,7 +66,7 @@ int run_simulate(const SimulateOptions& options) {
         result = simulate_landing(p, design, settings, workspace);
     } else {
         AtomicFile file(options.trace_path);
-        TraceWriter trace(file.stream(), options.trace_every);
+        TraceWriter trace(file.stream(), p, options.trace_every);
         result = simulate_landing(p, design, settings, workspace, &trace);
         trace.finish();
         file.commit();

@@ -34,6 +34,8 @@ nlohmann::ordered_json landing_json(const std::string& scenario, const LandingRe
     j["integrator_steps"] = r.integrator.accepted_steps;
     j["integrator_rejected_steps"] = r.integrator.rejected_steps;
     j["integrator_jacobians"] = r.integrator.jacobians;
+    j["integrator_factorizations"] = r.integrator.factorizations;
+    j["rhs_evaluations"] = r.integrator.rhs_evaluations;
     return j;
 }
 

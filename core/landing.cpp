@@ -45,7 +45,7 @@ LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& 
 
     AntiSkidController controller(design);
     RosenbrockIntegrator integrator(settings, state_scales(plant));
-    LandingMetrics metrics(nominal.metrics, period_s, workspace.brake_pressure_samples);
+    LandingMetrics metrics(plant, nominal.metrics, period_s, workspace.brake_pressure_samples);
     LandingResult result;
 
     State y = initial_state(plant);
@@ -57,13 +57,12 @@ LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& 
         const double t = static_cast<double>(tick) * period_s;
         if (t < plant.run.hold_speed_time_s) y[kGroundSpeed] = plant.run.touchdown_speed_mps;
 
-        const PlantOutputs at_tick = plant_outputs(plant, y, held);
-        metrics.sample_state(t, y, at_tick);
+        metrics.sample_state(t, y);
         const bool stopped = y[kGroundSpeed] <= plant.run.stop_speed_mps;
         if (stopped || t >= plant.run.max_time_s) {
             result.stopped = stopped;
             result.status = stopped ? LandingStatus::ok : LandingStatus::not_stopped;
-            if (observer) observer->on_tick({t, y, at_tick, command});
+            if (observer) observer->on_tick({t, y, held, command});
             break;
         }
 
@@ -72,8 +71,8 @@ LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& 
         if (command.braking != held.shutoff_open) integrator.invalidate_jacobian();
         held.pressure_command_pa = command.pressure_command_pa;
         held.shutoff_open = command.braking;
-        metrics.sample_command(t, y, at_tick, command);
-        if (observer) observer->on_tick({t, y, at_tick, command});
+        metrics.sample_command(t, y, command);
+        if (observer) observer->on_tick({t, y, held, command});
 
         if (!integrator.advance(rates, y, period_s)) {
             result.status = LandingStatus::numerical_failure;

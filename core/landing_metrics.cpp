@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "hydraulics.h"
+#include "tyre.h"
+
 namespace isbs {
 namespace {
 
@@ -19,30 +22,31 @@ double median(std::vector<double>& samples) {
 
 }  // namespace
 
-LandingMetrics::LandingMetrics(const MetricParameters& definitions, double period_s,
+LandingMetrics::LandingMetrics(const Parameters& plant, const MetricParameters& definitions, double period_s,
                                std::vector<double>& brake_pressure_samples)
-    : definitions_(definitions), brake_pressure_samples_(brake_pressure_samples), period_s_(period_s) {
+    : plant_(plant),
+      definitions_(definitions), brake_pressure_samples_(brake_pressure_samples), period_s_(period_s) {
     brake_pressure_samples_.clear();
 }
 
-void LandingMetrics::sample_state(double time_s, const State& y, const PlantOutputs& outputs) {
+void LandingMetrics::sample_state(double time_s, const State& y) {
     const double p_s = y[kSupplyPressure];
     const double p_b = y[kBrakePressure];
-    const double pump_power_w = outputs.pump_flow_m3ps * p_s;
+    const double eps = y[kSwashFraction];
+    const double pump_power_w = pump_flow_m3ps(plant_.pump, eps, y[kWheelSpeed]) * p_s;
     if (time_s > 0) partial_.pump_energy_j += 0.5 * (last_pump_power_w_ + pump_power_w) * (time_s - last_time_s_);
     last_pump_power_w_ = pump_power_w;
 
     partial_.supply_pressure_peak_pa = std::max(partial_.supply_pressure_peak_pa, p_s);
     partial_.brake_pressure_max_pa = std::max(partial_.brake_pressure_max_pa, p_b);
-    partial_.pump_torque_max_nm = std::max(partial_.pump_torque_max_nm, outputs.pump_shaft_torque_nm);
+    partial_.pump_torque_max_nm = std::max(partial_.pump_torque_max_nm, pump_shaft_torque_nm(plant_.pump, eps, p_s));
     if (braking_) keep_min(partial_.supply_pressure_min_braking_pa, p_s);
     last_time_s_ = time_s;
     last_distance_m_ = y[kDistance];
     last_supply_pa_ = p_s;
 }
 
-void LandingMetrics::sample_command(double time_s, const State& y, const PlantOutputs& outputs,
-                                    const ControllerCommand& command) {
+void LandingMetrics::sample_command(double time_s, const State& y, const ControllerCommand& command) {
     if (command.braking && !braking_) {
         braking_ = true;
         partial_.brake_start_time_s = time_s;
@@ -55,10 +59,11 @@ void LandingMetrics::sample_command(double time_s, const State& y, const PlantOu
         partial_.accumulator_supply_speed_mps = y[kGroundSpeed];
     if (!command.antiskid_on) return;
 
+    const double slip = slip_ratio(plant_, y[kGroundSpeed], y[kWheelSpeed]);
     ++antiskid_ticks_;
-    slip_sum_ += outputs.slip;
-    keep_max(partial_.slip_max, outputs.slip);
-    if (outputs.slip >= definitions_.lock_slip) ++locked_ticks_;
+    slip_sum_ += slip;
+    keep_max(partial_.slip_max, slip);
+    if (slip >= definitions_.lock_slip) ++locked_ticks_;
     keep_min(partial_.brake_pressure_min_antiskid_pa, y[kBrakePressure]);
     brake_pressure_samples_.push_back(y[kBrakePressure]);
 }

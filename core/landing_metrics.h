@@ -13,16 +13,18 @@ namespace isbs {
 class LandingMetrics {
 public:
     /// `brake_pressure_samples` is reused storage; it must have capacity for every tick.
-    LandingMetrics(const MetricParameters& definitions, double period_s, std::vector<double>& brake_pressure_samples);
+    LandingMetrics(const Parameters& plant, const MetricParameters& definitions, double period_s,
+                   std::vector<double>& brake_pressure_samples);
 
     /// The state at tick time t, before the tick's command is known.
-    void sample_state(double time_s, const State& y, const PlantOutputs& outputs);
+    void sample_state(double time_s, const State& y);
     /// The tick's command (ticks where the run goes on).
-    void sample_command(double time_s, const State& y, const PlantOutputs& outputs, const ControllerCommand& command);
+    void sample_command(double time_s, const State& y, const ControllerCommand& command);
     /// Fills `result` from the samples; the last sampled state is the end of the run.
     void finish(LandingResult& result);
 
 private:
+    const Parameters& plant_;
     MetricParameters definitions_;
     std::vector<double>& brake_pressure_samples_;
     double period_s_;

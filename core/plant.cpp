@@ -20,7 +20,7 @@ State plant_rates(const Parameters& p, const State& y, const PlantInputs& u, Pla
     const double q = dynamic_pressure_pa(p.env, v);
     out.drag_force_n = q * p.aircraft.drag_coefficient * p.aircraft.wing_area_m2;
     out.vertical_load_n = vertical_load_n(p, v);
-    out.slip = (v - omega * R) / std::fmax(v, p.wheel.slip_speed_floor_mps);
+    out.slip = slip_ratio(p, v, omega);
     out.friction_force_n = magic_formula(p.runway, out.slip) * out.vertical_load_n;
     const double wheel_direction = std::tanh(omega / p.brake.omega_eps_radps);
     out.rolling_moment_nm =

@@ -5,7 +5,7 @@
 // y' = f(y) over [0, duration] and lands exactly on its end. Its step size is kept
 // from one interval to the next. With a W-method, a finite-difference Jacobian and
 // the LU factorisation of (I/(γh) − J) are reused for up to `jacobian_max_age`
-// steps while h is unchanged; a rejected step or `invalidate_jacobian()` (a held
+// steps while h is unchanged (kept as its explicit inverse); a rejected step or `invalidate_jacobian()` (a held
 // input switched) forces a fresh one. Nothing here allocates.
 
 #include <algorithm>
@@ -64,9 +64,14 @@ private:
     double step_s_ = 0.0;             ///< the step size the controller proposes next
     StateMatrix jacobian_ = StateMatrix::Zero();
     int jacobian_age_ = kStale;
-    Eigen::PartialPivLU<StateMatrix> lu_;
+    StateMatrix inverse_ = StateMatrix::Zero();  ///< (I/(γh) − J)⁻¹
     double factorized_step_s_ = -1.0;
 };
+
+/// err^(−1/order): the step-size ratio that would bring the error norm to 1.
+inline double step_factor(double err, int order) {
+    return order == 2 ? 1.0 / std::sqrt(err) : std::pow(err, -1.0 / order);
+}
 
 template <class Rhs>
 void RosenbrockIntegrator::refresh_jacobian(const Rhs& f, const State& y, const State& f0) {
@@ -84,7 +89,10 @@ void RosenbrockIntegrator::refresh_jacobian(const Rhs& f, const State& y, const 
 
 inline void RosenbrockIntegrator::factorize(double h) {
     const RosenbrockTableau& m = *settings_.method;
-    lu_.compute(StateMatrix::Identity() / (m.gamma * h) - jacobian_);
+    // Stages are solved by multiplying with the explicit inverse: seven independent
+    // dot products instead of a serial triangular solve. For a W-method any
+    // iteration matrix keeps the order, so rounding in the inverse cannot cost it.
+    inverse_ = (StateMatrix::Identity() / (m.gamma * h) - jacobian_).partialPivLu().inverse();
     factorized_step_s_ = h;
     ++stats_.factorizations;
 }
@@ -130,7 +138,7 @@ bool RosenbrockIntegrator::advance(const Rhs& f, State& y, double duration) {
             }
             State rhs = stage_rate;
             for (int j = 0; j < i; ++j) rhs += (m.c[i][j] / h) * stage[j];
-            stage[i] = lu_.solve(rhs);
+            stage[i].noalias() = inverse_ * rhs;
         }
         State y_new = y;
         State error = State::Zero();
@@ -142,8 +150,7 @@ bool RosenbrockIntegrator::advance(const Rhs& f, State& y, double duration) {
         // Step-size control.
         const double err = error_norm(y, y_new, error);
         const bool finite = std::isfinite(err) && y_new.allFinite();
-        const double factor =
-            finite ? std::clamp(0.9 * std::pow(std::max(err, 1e-10), -1.0 / m.order), 0.2, 5.0) : 0.2;
+        const double factor = finite ? std::clamp(0.9 * step_factor(std::max(err, 1e-10), m.order), 0.2, 5.0) : 0.2;
         if (finite && err <= 1.0) {
             y = y_new;
             t = clipped ? duration : t + h;

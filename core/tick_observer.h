@@ -6,11 +6,13 @@
 
 namespace isbs {
 
+/// The state at a tick and what the plant is given from it on. Observers that
+/// need forces or flows evaluate plant_outputs(plant, state, inputs) themselves.
 struct TickSample {
     double time_s;
     const State& state;
-    const PlantOutputs& outputs;        ///< evaluated with the inputs held from this tick on
-    const ControllerCommand& command;   ///< this tick's command (all zero at the final tick)
+    const PlantInputs& inputs;          ///< held from this tick on (the last ones at the final tick)
+    const ControllerCommand& command;   ///< this tick's command (the previous one at the final tick)
 };
 
 class TickObserver {

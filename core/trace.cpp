@@ -4,17 +4,19 @@
 
 namespace isbs {
 
-TraceWriter::TraceWriter(std::ostream& out, long decimation) : out_(out), decimation_(decimation < 1 ? 1 : decimation) {
+TraceWriter::TraceWriter(std::ostream& out, const Parameters& plant, long decimation)
+    : out_(out), plant_(plant), decimation_(decimation < 1 ? 1 : decimation) {
     out_ << "time_s";
     for (const char* name : kStateNames) out_ << ',' << name;
     out_ << ",slip,brake_torque_nm,pump_flow_m3ps,pressure_command_pa,braking\n";
 }
 
 void TraceWriter::write_row(const TickSample& s) {
+    const PlantOutputs outputs = plant_outputs(plant_, s.state, s.inputs);
     out_ << format_number(s.time_s);
     for (int i = 0; i < kStateSize; ++i) out_ << ',' << format_number(s.state[i]);
-    out_ << ',' << format_number(s.outputs.slip) << ',' << format_number(s.outputs.brake_torque_nm) << ','
-         << format_number(s.outputs.pump_flow_m3ps) << ',' << format_number(s.command.pressure_command_pa) << ','
+    out_ << ',' << format_number(outputs.slip) << ',' << format_number(outputs.brake_torque_nm) << ','
+         << format_number(outputs.pump_flow_m3ps) << ',' << format_number(s.command.pressure_command_pa) << ','
          << (s.command.braking ? 1 : 0) << '\n';
 }
 
@@ -24,12 +26,12 @@ void TraceWriter::on_tick(const TickSample& sample) {
     ++tick_;
     last_time_s_ = sample.time_s;
     last_state_ = sample.state;
-    last_outputs_ = sample.outputs;
+    last_inputs_ = sample.inputs;
     last_command_ = sample.command;
 }
 
 void TraceWriter::finish() {
-    if (!last_written_ && tick_ > 0) write_row({last_time_s_, last_state_, last_outputs_, last_command_});
+    if (!last_written_ && tick_ > 0) write_row({last_time_s_, last_state_, last_inputs_, last_command_});
     last_written_ = true;
 }
 

@@ -10,7 +10,8 @@ namespace isbs {
 
 class TraceWriter : public TickObserver {
 public:
-    TraceWriter(std::ostream& out, long decimation);
+    /// `plant` is the true system the trace's forces and flows are evaluated on.
+    TraceWriter(std::ostream& out, const Parameters& plant, long decimation);
     void on_tick(const TickSample& sample) override;
     /// Writes the last tick if decimation skipped it; call once the landing is done.
     void finish();
@@ -19,12 +20,13 @@ private:
     void write_row(const TickSample& sample);
 
     std::ostream& out_;
+    const Parameters& plant_;
     long decimation_;
     long tick_ = 0;
     bool last_written_ = false;
     double last_time_s_ = 0;
     State last_state_ = State::Zero();
-    PlantOutputs last_outputs_;
+    PlantInputs last_inputs_;
     ControllerCommand last_command_;
 };
 

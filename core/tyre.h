@@ -26,4 +26,10 @@ inline double vertical_load_n(const Parameters& p, double speed_mps) {
     return std::fmax(0.0, p.aircraft.mass_kg * p.env.gravity_mps2 - lift_n);
 }
 
+/// Slip ratio s = (v − ωR) / max(v, floor), braking positive.
+inline double slip_ratio(const Parameters& p, double ground_speed_mps, double wheel_speed_radps) {
+    return (ground_speed_mps - wheel_speed_radps * p.wheel.radius_m) /
+           std::fmax(ground_speed_mps, p.wheel.slip_speed_floor_mps);
+}
+
 }  // namespace isbs
