@@ -125,6 +125,12 @@ std::string number_text(double value) {
     return out.str();
 }
 
+/// Edit distance to a full key, or (one more) to its last component: "mass" finds "aircraft.mass".
+std::size_t key_distance(std::string_view given, std::string_view key) {
+    const std::string_view leaf = key.substr(key.rfind('.') + 1);
+    return std::min(edit_distance(given, key), edit_distance(given, leaf) + 1);
+}
+
 }  // namespace
 
 std::span<const ParameterInfo> parameter_table() { return kTable; }
@@ -135,11 +141,12 @@ const ParameterInfo* find_parameter(std::string_view key) {
     return nullptr;
 }
 
+
 std::string nearest_parameter_key(std::string_view key) {
     const ParameterInfo* best = &kTable.front();
-    std::size_t best_distance = edit_distance(key, best->key);
+    std::size_t best_distance = key_distance(key, best->key);
     for (const auto& info : kTable) {
-        const std::size_t d = edit_distance(key, info.key);
+        const std::size_t d = key_distance(key, info.key);
         if (d < best_distance) {
             best = &info;
             best_distance = d;

@@ -35,7 +35,7 @@ void apply_table(const toml::table& table, const std::string& prefix, Parameters
 
 std::string read_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({path, 0, ""}, "cannot read the file");
+    if (!in || !std::filesystem::is_regular_file(path)) throw InputError({path, 0, ""}, "cannot read the file");
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();

@@ -1,1 +1,31 @@
+# The test suite: Catch2 v2, each TEST_CASE its own CTest entry.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
 
+add_library(isbs_test_main OBJECT main.cpp)
+target_link_libraries(isbs_test_main PUBLIC Catch2::Catch2)
+
+add_executable(isbs_tests
+  cli_runner.cpp
+  test_analytic.cpp
+  test_cli_errors.cpp
+  test_cli_commands.cpp
+  test_controller.cpp
+  test_energy_balance.cpp
+  test_hydraulics.cpp
+  test_integrator.cpp
+  test_parameters.cpp
+  test_reference_scenarios.cpp
+  test_scenarios.cpp
+  test_sizing.cpp)
+target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::core isbs_compile_options)
+target_compile_definitions(isbs_tests PRIVATE
+  ISBS_EXECUTABLE="$<TARGET_FILE:isbs>"
+  ISBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(isbs_tests isbs)
+catch_discover_tests(isbs_tests)
+
+# Counting heap allocations replaces the global operator new: its own executable.
+add_executable(isbs_allocation_tests test_no_allocation.cpp)
+target_link_libraries(isbs_allocation_tests PRIVATE isbs_test_main isbs::core isbs_compile_options)
+catch_discover_tests(isbs_allocation_tests)
