@@ -40,6 +40,7 @@ TEST_CASE("a landing allocates nothing once its workspace is set up", "[performa
         const LandingResult second = simulate_landing(p, design, settings, workspace);
         CHECK(allocations.load() - before == 0);
         CHECK(second.stop_distance_m == first.stop_distance_m);
+        CHECK(second.stop_distance_m > 1000.0);
         REQUIRE(second.stopped);
     }
 }
