@@ -102,3 +102,11 @@ TEST_CASE("cli: bench prints landings per second", "[cli]") {
     REQUIRE(run.exit_code == 0);
     CHECK_THAT(run.out, Catch::Contains("\"landings_per_second\"") && Catch::Contains("\"threads\": 2"));
 }
+
+TEST_CASE("cli: docs/parameters.md is the current parameter table", "[cli][docs]") {
+    const auto run = run_isbs("params --markdown");
+    REQUIRE(run.exit_code == 0);
+    const std::string doc = read_text(std::string(ISBS_SOURCE_DIR) + "/docs/parameters.md");
+    INFO("regenerate docs/parameters.md with `isbs params --markdown` (see its header)");
+    CHECK_THAT(doc, Catch::EndsWith(run.out));
+}
