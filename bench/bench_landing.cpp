@@ -64,7 +64,9 @@ void BM_Derivatives(benchmark::State& state) {
     const Parameters& p = paper_sim();
     State y = initial_state(p);
     y << 600, 40, 40 * 0.85 / p.wheel.radius_m, 20e6, 6e6, 0.01, 0.3;
-    PlantInputs inputs{6e6, true};
+    PlantInputs inputs;
+    inputs.pressure_command_pa = 6e6;
+    inputs.shutoff_open = true;
     for (auto _ : state) {
         benchmark::DoNotOptimize(y);
         State rates = derivatives(p, y, inputs);

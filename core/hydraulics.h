@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "parameters.h"
+#include "plant_modifiers.h"
 
 namespace isbs {
 
@@ -64,6 +65,18 @@ inline double brake_capacitance_m3ppa(const Parameters& p, double brake_pa) {
     const double clearance_share = 1.0 / (1.0 + std::exp(exponent));
     return act.volume_m3 / p.fluid.bulk_modulus_pa + act.compliance_m3ppa +
            clearance_share * act.gap_volume_m3 / act.contact_pressure_pa;
+}
+
+/// Backup motor pump (FAULTS.md §3): Q = min(Q_max, η P_max / max(p_s, p_floor)) · ε_ss(p_s) [m³/s],
+/// power-limited and destroked by the same compensator law as the ISBS pump.
+inline double motor_flow_m3ps(const MotorSource& motor, const Pump& pump, double pressure_floor_pa, double supply_pa) {
+    const double power_limited = motor.efficiency * motor.power_max_w / std::max(supply_pa, pressure_floor_pa);
+    return std::min(motor.flow_max_m3ps, power_limited) * compensator_target(pump, supply_pa);
+}
+
+/// Central hydraulic line (FAULTS.md §3): Q = K_line max(0, sqrt_ε(p_central − p_s)) [m³/s].
+inline double central_flow_m3ps(const CentralSource& central, double eps_pa, double supply_pa) {
+    return central.line_gain_m3pssqrtpa * std::max(0.0, orifice_sqrt(central.supply_pressure_pa - supply_pa, eps_pa));
 }
 
 }  // namespace isbs

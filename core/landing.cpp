@@ -37,7 +37,7 @@ IntegratorSettings reference_integrator_settings() {
 
 LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& design,
                                const IntegratorSettings& settings, LandingWorkspace& workspace,
-                               TickObserver* observer) {
+                               TickObserver* observer, LandingHooks* hooks) {
     const Parameters& nominal = design.nominal;
     const double period_s = nominal.controller.period_s;
     const auto max_ticks = static_cast<std::size_t>(std::ceil(plant.run.max_time_s / period_s)) + 2;
@@ -66,11 +66,16 @@ LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& 
             break;
         }
 
-        // Sensors (healthy) → controller → held inputs for the next period.
-        command = controller.update(t, y[kGroundSpeed], y[kWheelSpeed]);
-        if (command.braking != held.shutoff_open) integrator.invalidate_jacobian();
+        // Sensors → controller → faults and backup sources → held inputs for the next period.
+        const SensedSignals sensed =
+            hooks ? hooks->sense(tick, t, y) : SensedSignals{y[kGroundSpeed], y[kWheelSpeed]};
+        command = controller.update(t, sensed.ground_speed_mps, sensed.wheel_speed_radps);
+        PlantModifiers modifiers = held.modifiers;
+        if (hooks) hooks->modify(tick, t, y, sensed, command, modifiers);
+        if (command.braking != held.shutoff_open || !(modifiers == held.modifiers)) integrator.invalidate_jacobian();
         held.pressure_command_pa = command.pressure_command_pa;
         held.shutoff_open = command.braking;
+        held.modifiers = modifiers;
         metrics.sample_command(t, y, command);
         if (observer) observer->on_tick({t, y, held, command});
 

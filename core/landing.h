@@ -8,6 +8,7 @@
 #include "landing_result.h"
 #include "parameters.h"
 #include "controller.h"
+#include "landing_hooks.h"
 #include "rosenbrock.h"
 #include "tick_observer.h"
 
@@ -28,10 +29,12 @@ IntegratorSettings reference_integrator_settings();
 
 /// Simulates one landing. `plant` is the true system; the design's nominal model is
 /// what the controller believes (and the source of the tick period and the metric
-/// definitions). Allocates nothing once the workspace has grown.
+/// definitions). `hooks` (faults, backup sources) may corrupt the sensed signals and
+/// modify the plant each tick; without them the sensors are perfect and the plant
+/// healthy. Allocates nothing once the workspace has grown.
 LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& design,
                                const IntegratorSettings& settings, LandingWorkspace& workspace,
-                               TickObserver* observer = nullptr);
+                               TickObserver* observer = nullptr, LandingHooks* hooks = nullptr);
 
 /// One landing of an unperturbed scenario (plant = nominal), default settings.
 LandingResult simulate_landing(const Parameters& scenario, TickObserver* observer = nullptr);

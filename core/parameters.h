@@ -106,6 +106,41 @@ struct RunParameters {
     double hold_speed_time_s;  ///< test-bench drum: v reset to v0 at ticks before this
 };
 
+/// The supply-pressure monitor of the redundancy configurations (FAULTS.md §3).
+struct MonitorParameters {
+    double low_pressure_pa;            ///< trips when p_s stays below this
+    double detect_time_s;              ///< ... for this long
+    double arm_time_s;                 ///< armed this long after braking starts
+    double min_speed_mps;              ///< ... and only at sensed speeds from this up
+};
+
+/// A motor-driven backup pump's sizing (aux or backup motor, FAULTS.md §3).
+struct MotorParameters {
+    double power_max_w;
+    double flow_max_m3ps;
+    double efficiency;
+};
+
+struct AuxMotorParameters {
+    double on_speed_mps;               ///< runs while braking and sensed v below this
+    MotorParameters motor;
+};
+
+struct BackupMotorParameters {
+    double engage_time_s;              ///< delay from the monitor trip
+    MotorParameters motor;
+};
+
+struct MotorLawParameters {
+    double pressure_floor_pa;          ///< the power law's p_s floor: η P_max / max(p_s, floor)
+};
+
+struct CentralParameters {
+    double switch_time_s;              ///< selector-valve delay from the monitor trip
+    double supply_pressure_pa;
+    double line_gain_m3pssqrtpa;
+};
+
 /// Thresholds that define the reported per-landing metrics (MODEL.md §9).
 struct MetricParameters {
     double lock_slip;                  ///< a wheel counts as locked at slip ≥ this
@@ -141,6 +176,11 @@ struct Parameters {
     Servo servo;
     Actuator actuator;
     ControllerParameters controller;
+    MonitorParameters monitor;
+    AuxMotorParameters aux_motor;
+    BackupMotorParameters backup_motor;
+    MotorLawParameters motors;
+    CentralParameters central;
     RunParameters run;
     MetricParameters metrics;
     SizingParameters sizing;

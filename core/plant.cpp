@@ -29,12 +29,17 @@ State plant_rates(const Parameters& p, const State& y, const PlantInputs& u, Pla
     // Brake (§3).
     out.brake_torque_nm = p.brake.torque_gain_nmpa * std::fmax(0.0, p_b - p.brake.return_pressure_pa) * wheel_direction;
 
-    // Pump, relief, leakage, servo-valve (§4).
-    out.pump_flow_m3ps = pump_flow_m3ps(p.pump, eps, omega);
-    out.pump_shaft_torque_nm = pump_shaft_torque_nm(p.pump, eps, p_s);
-    out.relief_flow_m3ps = relief_flow_m3ps(p.relief, p_s);
-    out.pilot_leak_m3ps = u.shutoff_open ? p.servo.pilot_leak_m3pspa * p_s : 0.0;
-    out.servo_flow_m3ps = u.shutoff_open ? servo_flow_m3ps(p.servo, x_v, p_s, p_b) : 0.0;
+    // Pump, relief, backup sources, leakage, servo-valve (§4–5).
+    const PlantModifiers& m = u.modifiers;
+    const bool servo_supplied = u.shutoff_open && !m.servo_supply_blocked;
+    out.pump_flow_m3ps = m.pump_drive_intact ? pump_flow_m3ps(p.pump, eps, omega) : 0.0;
+    out.pump_shaft_torque_nm = m.pump_drive_intact ? pump_shaft_torque_nm(p.pump, eps, p_s) : 0.0;
+    out.relief_flow_m3ps = relief_flow_m3ps(p.relief, p_s) + m.extra_supply_leak_m3pspa * p_s;
+    out.backup_flow_m3ps = 0.0;
+    if (m.motor_on) out.backup_flow_m3ps += motor_flow_m3ps(m.motor, p.pump, p.motors.pressure_floor_pa, p_s);
+    if (m.central_connected) out.backup_flow_m3ps += central_flow_m3ps(m.central, p.servo.orifice_eps_pa, p_s);
+    out.pilot_leak_m3ps = servo_supplied ? m.pilot_leak_factor * p.servo.pilot_leak_m3pspa * p_s : 0.0;
+    out.servo_flow_m3ps = servo_supplied ? servo_flow_m3ps(p.servo, x_v, p_s, p_b) : 0.0;
     out.brake_leak_m3ps = p.actuator.leak_m3pspa * p_b;
     const double servo_from_supply = x_v >= 0.0 ? out.servo_flow_m3ps : 0.0;
 
@@ -45,7 +50,7 @@ State plant_rates(const Parameters& p, const State& y, const PlantInputs& u, Pla
                           out.rolling_moment_nm) /
                          p.wheel.inertia_kgm2;
     rates[kSupplyPressure] =
-        (out.pump_flow_m3ps - out.relief_flow_m3ps - out.pilot_leak_m3ps - servo_from_supply) /
+        (out.pump_flow_m3ps + out.backup_flow_m3ps - out.relief_flow_m3ps - out.pilot_leak_m3ps - servo_from_supply) /
         supply_capacitance_m3ppa(p, p_s);
     rates[kBrakePressure] = (out.servo_flow_m3ps - out.brake_leak_m3ps) / brake_capacitance_m3ppa(p, p_b);
     rates[kSpoolPosition] =

@@ -3,6 +3,7 @@
 // as one pure function from (parameters, state, held inputs) to state rates.
 
 #include "parameters.h"
+#include "plant_modifiers.h"
 #include "state.h"
 
 namespace isbs {
@@ -10,7 +11,8 @@ namespace isbs {
 /// What is held constant over one controller period (zero-order hold).
 struct PlantInputs {
     double pressure_command_pa = 0.0;  ///< p_cmd to the servo-valve
-    bool shutoff_open = false;         ///< oil reaches the servo-valve (and its pilot leaks)
+    bool shutoff_open = false;         ///< the controller opened the shut-off valve
+    PlantModifiers modifiers;          ///< faults and backup sources (none by default)
 };
 
 /// Intermediate quantities of one evaluation: forces, torques and flows.
@@ -23,7 +25,8 @@ struct PlantOutputs {
     double brake_torque_nm = 0;
     double pump_shaft_torque_nm = 0;   ///< T_pump (the wheel sees i·T_pump)
     double pump_flow_m3ps = 0;
-    double relief_flow_m3ps = 0;
+    double relief_flow_m3ps = 0;       ///< security valve, plus any stuck-open leak
+    double backup_flow_m3ps = 0;       ///< motor or central line into the supply node
     double pilot_leak_m3ps = 0;
     double servo_flow_m3ps = 0;
     double brake_leak_m3ps = 0;

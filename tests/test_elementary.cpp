@@ -1,0 +1,182 @@
+// isbs::elementary::atan / sin against glibc's long-double atanl / sinl (64-bit
+// mantissa, ~2^-11 of a double ulp from exact), in ulps of the exact result.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "elementary.h"
+
+namespace {
+
+namespace el = isbs::elementary;
+
+constexpr double kMaxUlp = 2.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMinSubnormal = std::numeric_limits<double>::denorm_min();
+constexpr double kMinNormal = std::numeric_limits<double>::min();
+constexpr double kMaxFinite = std::numeric_limits<double>::max();
+
+/// |got − ref| in units of the double ulp at ref (2^-1074 below the normal range).
+double ulp_error(double got, long double ref) {
+    const int exponent = std::max(std::ilogb(ref), std::numeric_limits<double>::min_exponent - 1);
+    return static_cast<double>(std::fabs(static_cast<long double>(got) - ref) / std::ldexp(1.0L, exponent - 52));
+}
+
+/// Largest ulp error of f against ref over a set of arguments, and where it occurs.
+struct WorstCase {
+    double ulp = 0.0;
+    double x = 0.0;
+    template <class F, class Ref>
+    void update(F f, Ref ref, double x_) {
+        const double e = ulp_error(f(x_), ref(static_cast<long double>(x_)));
+        if (!(e <= ulp)) {  // also records a NaN error
+            ulp = e;
+            x = x_;
+        }
+    }
+};
+
+double atan_of(double x) { return el::atan(x); }
+long double atanl_of(long double x) { return std::atan(x); }
+double sin_of(double x) { return el::sin(x); }
+long double sinl_of(long double x) { return std::sin(x); }
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+/// The double `steps` representable values away from x.
+double step(double x, int steps) {
+    for (; steps > 0; --steps) x = std::nextafter(x, kInf);
+    for (; steps < 0; ++steps) x = std::nextafter(x, -kInf);
+    return x;
+}
+
+}  // namespace
+
+TEST_CASE("elementary::atan is within 2 ulp on a dense grid over [-1e3, 1e3]", "[elementary]") {
+    WorstCase worst;
+    const int n = 2'000'000;
+    for (int i = 0; i <= n; ++i) worst.update(atan_of, atanl_of, -1e3 + 2e3 * i / n);
+    INFO("worst x = " << worst.x);
+    CHECK(worst.ulp <= kMaxUlp);
+}
+
+TEST_CASE("elementary::atan is within 2 ulp on every binade of the doubles", "[elementary]") {
+    WorstCase worst;
+    std::mt19937_64 rng(20240611);
+    for (int e = std::numeric_limits<double>::min_exponent - 53; e < std::numeric_limits<double>::max_exponent; ++e) {
+        for (int i = 0; i < 512; ++i) {
+            const double mantissa = 1.0 + std::ldexp(static_cast<double>(rng() >> 11), -53);
+            const double x = std::ldexp(mantissa, e);
+            worst.update(atan_of, atanl_of, x);
+            worst.update(atan_of, atanl_of, -x);
+        }
+    }
+    INFO("worst x = " << worst.x);
+    CHECK(worst.ulp <= kMaxUlp);
+}
+
+TEST_CASE("elementary::atan is within 2 ulp around its reduction breakpoints", "[elementary]") {
+    WorstCase worst;
+    for (const double b : {7.0 / 16, 11.0 / 16, 19.0 / 16, 39.0 / 16}) {
+        for (int i = -2000; i <= 2000; ++i) {
+            worst.update(atan_of, atanl_of, step(b, i));
+            worst.update(atan_of, atanl_of, b * (1.0 + 1e-6 * i));
+        }
+    }
+    INFO("worst x = " << worst.x);
+    CHECK(worst.ulp <= kMaxUlp);
+}
+
+TEST_CASE("elementary::atan special values", "[elementary]") {
+    CHECK(same_bits(el::atan(0.0), 0.0));
+    CHECK(same_bits(el::atan(-0.0), -0.0));
+    for (const double x : {kMinSubnormal, 3 * kMinSubnormal, kMinNormal / 3, kMinNormal, 0x1p-30, 0x1p-27}) {
+        CHECK(el::atan(x) == x);
+        CHECK(el::atan(-x) == -x);
+    }
+    CHECK(el::atan(kInf) == std::numbers::pi / 2);
+    CHECK(el::atan(-kInf) == -std::numbers::pi / 2);
+    CHECK(el::atan(kMaxFinite) == std::numbers::pi / 2);
+    CHECK(el::atan(0x1p60) == std::numbers::pi / 2);
+    CHECK(el::atan(1.0) == std::numbers::pi / 4);
+    CHECK(std::isnan(el::atan(kNaN)));
+    CHECK(std::isnan(el::atan(-kNaN)));
+}
+
+TEST_CASE("elementary::atan is odd", "[elementary]") {
+    std::mt19937_64 rng(7);
+    for (int i = 0; i < 200'000; ++i) {
+        const double x = std::bit_cast<double>(rng() & 0x7fefffffffffffff);  // finite, non-negative
+        REQUIRE(same_bits(el::atan(-x), -el::atan(x)));
+    }
+}
+
+TEST_CASE("elementary::sin is within 2 ulp on a dense grid over [-10, 10]", "[elementary]") {
+    WorstCase worst;
+    const int n = 2'000'000;
+    for (int i = 0; i <= n; ++i) worst.update(sin_of, sinl_of, -10.0 + 20.0 * i / n);
+    INFO("worst x = " << worst.x);
+    CHECK(worst.ulp <= kMaxUlp);
+}
+
+TEST_CASE("elementary::sin is within 2 ulp over its whole fast range |x| <= 1024", "[elementary]") {
+    WorstCase worst;
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> uniform(-1024.0, 1024.0);
+    for (int i = 0; i < 1'000'000; ++i) worst.update(sin_of, sinl_of, uniform(rng));
+    for (int e = -40; e <= 10; ++e) {  // every binade up to 1024, log-uniformly
+        for (int i = 0; i < 4096; ++i) {
+            const double x = std::ldexp(1.0 + std::ldexp(static_cast<double>(rng() >> 11), -53), e);
+            worst.update(sin_of, sinl_of, std::min(x, 1024.0));
+        }
+    }
+    INFO("worst x = " << worst.x);
+    CHECK(worst.ulp <= kMaxUlp);
+}
+
+TEST_CASE("elementary::sin is within 2 ulp next to every multiple of pi/2 up to 1024", "[elementary]") {
+    // The doubles nearest k·π/2 give the smallest reduced arguments (down to 2^-60.5 at k = 29).
+    WorstCase worst;
+    for (int k = 1; k * std::numbers::pi / 2 <= 1024.0; ++k) {
+        const double x = static_cast<double>(k * std::numbers::pi_v<long double> / 2);
+        for (int i = -3; i <= 3; ++i) {
+            worst.update(sin_of, sinl_of, step(x, i));
+            worst.update(sin_of, sinl_of, -step(x, i));
+        }
+        // ... and either side of the odd multiples of π/4, where the quadrant changes.
+        const double y = static_cast<double>((2 * k - 1) * std::numbers::pi_v<long double> / 4);
+        for (int i = -3; i <= 3; ++i) worst.update(sin_of, sinl_of, step(y, i));
+    }
+    INFO("worst x = " << worst.x);
+    CHECK(worst.ulp <= kMaxUlp);
+}
+
+TEST_CASE("elementary::sin special values and the std::sin fallback", "[elementary]") {
+    CHECK(same_bits(el::sin(0.0), 0.0));
+    CHECK(same_bits(el::sin(-0.0), -0.0));
+    for (const double x : {kMinSubnormal, 3 * kMinSubnormal, kMinNormal / 3, kMinNormal, 0x1p-30, 0x1p-27}) {
+        CHECK(el::sin(x) == x);
+        CHECK(el::sin(-x) == -x);
+    }
+    CHECK(std::isnan(el::sin(kInf)));
+    CHECK(std::isnan(el::sin(-kInf)));
+    CHECK(std::isnan(el::sin(kNaN)));
+    for (const double x : {step(1024.0, 1), 1e4, -3e7, 1e300, kMaxFinite}) CHECK(same_bits(el::sin(x), std::sin(x)));
+}
+
+TEST_CASE("elementary::sin is odd", "[elementary]") {
+    std::mt19937_64 rng(13);
+    std::uniform_real_distribution<double> uniform(0.0, 1024.0);
+    for (int i = 0; i < 200'000; ++i) {
+        const double x = uniform(rng);
+        REQUIRE(same_bits(el::sin(-x), -el::sin(x)));
+    }
+}
