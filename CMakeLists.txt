@@ -18,6 +18,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(faults)
 add_subdirectory(cli)
 
 option(ISBS_BUILD_TESTS "Build the test suite" ON)

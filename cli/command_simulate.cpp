@@ -6,8 +6,11 @@
 
 #include "atomic_file.h"
 #include "commands.h"
+#include "configurations.h"
 #include "landing.h"
 #include "landing_json.h"
+#include "run.h"
+#include "runway_conditions.h"
 #include "scenario_options.h"
 #include "trace.h"
 
@@ -16,13 +19,17 @@ namespace {
 
 struct SimulateOptions {
     ScenarioOptions scenario;
+    std::string configuration = "isbs";
+    std::string runway;
+    std::vector<std::string> faults;
     std::string trace_path;
     long trace_every = 1;
     bool json = false;
     bool reference = false;
 };
 
-void print_text(const Scenario& scenario, const LandingResult& r) {
+void print_text(const Scenario& scenario, const RunSpec& spec, const RunOutcome& outcome) {
+    const LandingResult& r = outcome.landing;
     const auto line = [](const char* what, double value, const char* unit) {
         std::cout << "  " << std::left << std::setw(34) << what << std::right << std::setw(12) << std::fixed
                   << std::setprecision(3) << value << ' ' << unit << '\n';
@@ -32,8 +39,10 @@ void print_text(const Scenario& scenario, const LandingResult& r) {
         if (value) line(what, *value * scale, unit);
         else std::cout << "  " << std::left << std::setw(34) << what << std::right << std::setw(12) << "-" << '\n';
     };
-    std::cout << "scenario " << scenario.name << ": " << status_name(r.status)
+    std::cout << "scenario " << scenario.name << ", configuration " << configuration_info(spec.configuration).id
+              << ", runway " << (spec.runway.empty() ? "as scenario" : spec.runway) << ": " << status_name(r.status)
               << (r.stopped ? ", stopped" : ", NOT stopped") << '\n';
+    for (const auto& fault : spec.faults) std::cout << "  fault " << fault.text << '\n';
     line("stop time from touchdown", r.stop_time_s, "s");
     line("stop distance from touchdown", r.stop_distance_m, "m");
     optional_line("braking started at", r.brake_start_time_s, 1, "s");
@@ -49,6 +58,7 @@ void print_text(const Scenario& scenario, const LandingResult& r) {
     line("wheel lock time", r.wheel_lock_time_s, "s");
     line("pump shaft torque max", r.pump_torque_max_nm, "N*m");
     optional_line("accumulator-supply speed", r.accumulator_supply_speed_mps, 1, "m/s");
+    optional_line("supply monitor tripped at", outcome.monitor_trip_time_s, 1, "s");
     line("pump energy", r.pump_energy_j * 1e-3, "kJ");
     std::cout << "  integrator: " << r.integrator.accepted_steps << " steps, " << r.integrator.rejected_steps
               << " rejected, " << r.integrator.jacobians << " Jacobians\n";
@@ -57,25 +67,31 @@ void print_text(const Scenario& scenario, const LandingResult& r) {
 int run_simulate(const SimulateOptions& options) {
     const Scenario scenario = options.scenario.load();
     const Parameters& p = scenario.parameters;
+    RunSpec spec;
+    spec.plant = p;
+    spec.configuration = require_configuration(options.configuration, "--config");
+    if (!options.runway.empty()) spec.runway = require_runway_condition(options.runway, "--runway").name;
+    for (const auto& text : options.faults) spec.faults.push_back(parse_fault_spec(text));
+
     const IntegratorSettings settings = options.reference ? reference_integrator_settings() : integrator_settings(p);
     const ControllerDesign design = design_controller(p);
     LandingWorkspace workspace;
-
-    LandingResult result;
+    RunOutcome outcome;
     if (options.trace_path.empty()) {
-        result = simulate_landing(p, design, settings, workspace);
+        outcome = simulate_run(spec, design, settings, workspace);
     } else {
+        const Parameters plant = prepare_plant(spec);
         AtomicFile file(options.trace_path);
-        TraceWriter trace(file.stream(), p, options.trace_every);
-        result = simulate_landing(p, design, settings, workspace, &trace);
+        TraceWriter trace(file.stream(), plant, options.trace_every);
+        outcome = simulate_run(spec, design, settings, workspace, &trace);
         trace.finish();
         file.commit();
     }
 
     if (options.json)
-        std::cout << landing_json(scenario.name, result).dump(2) << '\n';
+        std::cout << run_json(scenario.name, spec, outcome).dump(2) << '\n';
     else
-        print_text(scenario, result);
+        print_text(scenario, spec, outcome);
     if (!options.trace_path.empty() && !options.json) std::cout << "trace written to " << options.trace_path << '\n';
     return 0;
 }
@@ -85,6 +101,12 @@ int run_simulate(const SimulateOptions& options) {
 Command add_simulate(CLI::App& app) {
     auto options = std::make_shared<SimulateOptions>();
     options->scenario.add_to(app);
+    app.add_option("--config", options->configuration, "redundancy configuration (`isbs configs` lists them)")
+        ->capture_default_str();
+    app.add_option("--runway", options->runway, "runway condition: dry, wet, snow, icy (default: the scenario's)");
+    app.add_option("--fault", options->faults, "inject a fault: ID[:key=value[,key=value]][@ONSET_S] (repeatable; "
+                                               "`isbs faults` lists them)")
+        ->take_all();
     app.add_option("--trace", options->trace_path, "write a CSV time series of the landing to this file");
     app.add_option("--trace-every", options->trace_every, "write every N-th controller tick to the trace")
         ->check(CLI::PositiveNumber)

@@ -14,5 +14,7 @@ Command add_simulate(CLI::App& app);
 Command add_params(CLI::App& app);
 Command add_size(CLI::App& app);
 Command add_bench(CLI::App& app);
+Command add_faults(CLI::App& app);
+Command add_configs(CLI::App& app);
 
 }  // namespace isbs::cli

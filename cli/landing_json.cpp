@@ -39,4 +39,14 @@ nlohmann::ordered_json landing_json(const std::string& scenario, const LandingRe
     return j;
 }
 
+nlohmann::ordered_json run_json(const std::string& scenario, const RunSpec& spec, const RunOutcome& outcome) {
+    nlohmann::ordered_json j = landing_json(scenario, outcome.landing);
+    j["configuration"] = std::string(configuration_info(spec.configuration).id);
+    j["runway"] = spec.runway.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(spec.runway);
+    j["faults"] = nlohmann::ordered_json::array();
+    for (const auto& fault : spec.faults) j["faults"].push_back(fault.text);
+    j["monitor_trip_time_s"] = optional_number(outcome.monitor_trip_time_s);
+    return j;
+}
+
 }  // namespace isbs::cli

@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
     add("params", "print the parameter table: key, unit, default, allowed range, doc", isbs::cli::add_params);
     add("size", "size pump and accumulator by the paper's method and check the scenario", isbs::cli::add_size);
     add("bench", "time landings and print landings per second", isbs::cli::add_bench);
+    add("faults", "list the fault catalogue: ids, parameters with units and ranges, docs", isbs::cli::add_faults);
+    add("configs", "list the redundancy configurations and their parameters", isbs::cli::add_configs);
 
     try {
         app.parse(argc, argv);

@@ -33,13 +33,13 @@ double ulp_error(double got, long double ref) {
 /// Largest ulp error of f against ref over a set of arguments, and where it occurs.
 struct WorstCase {
     double ulp = 0.0;
-    double x = 0.0;
+    double at = 0.0;
     template <class F, class Ref>
-    void update(F f, Ref ref, double x_) {
-        const double e = ulp_error(f(x_), ref(static_cast<long double>(x_)));
+    void update(F f, Ref ref, double x) {
+        const double e = ulp_error(f(x), ref(static_cast<long double>(x)));
         if (!(e <= ulp)) {  // also records a NaN error
             ulp = e;
-            x = x_;
+            at = x;
         }
     }
 };
@@ -64,7 +64,7 @@ TEST_CASE("elementary::atan is within 2 ulp on a dense grid over [-1e3, 1e3]", "
     WorstCase worst;
     const int n = 2'000'000;
     for (int i = 0; i <= n; ++i) worst.update(atan_of, atanl_of, -1e3 + 2e3 * i / n);
-    INFO("worst x = " << worst.x);
+    INFO("worst: " << worst.ulp << " ulp at x = " << worst.at);
     CHECK(worst.ulp <= kMaxUlp);
 }
 
@@ -79,7 +79,7 @@ TEST_CASE("elementary::atan is within 2 ulp on every binade of the doubles", "[e
             worst.update(atan_of, atanl_of, -x);
         }
     }
-    INFO("worst x = " << worst.x);
+    INFO("worst: " << worst.ulp << " ulp at x = " << worst.at);
     CHECK(worst.ulp <= kMaxUlp);
 }
 
@@ -91,7 +91,7 @@ TEST_CASE("elementary::atan is within 2 ulp around its reduction breakpoints", "
             worst.update(atan_of, atanl_of, b * (1.0 + 1e-6 * i));
         }
     }
-    INFO("worst x = " << worst.x);
+    INFO("worst: " << worst.ulp << " ulp at x = " << worst.at);
     CHECK(worst.ulp <= kMaxUlp);
 }
 
@@ -114,8 +114,8 @@ TEST_CASE("elementary::atan special values", "[elementary]") {
 TEST_CASE("elementary::atan is odd", "[elementary]") {
     std::mt19937_64 rng(7);
     for (int i = 0; i < 200'000; ++i) {
-        const double x = std::bit_cast<double>(rng() & 0x7fefffffffffffff);  // finite, non-negative
-        REQUIRE(same_bits(el::atan(-x), -el::atan(x)));
+        const double x = std::bit_cast<double>(rng() >> 1);  // any non-negative bit pattern
+        if (std::isfinite(x)) REQUIRE(same_bits(el::atan(-x), -el::atan(x)));
     }
 }
 
@@ -123,7 +123,7 @@ TEST_CASE("elementary::sin is within 2 ulp on a dense grid over [-10, 10]", "[el
     WorstCase worst;
     const int n = 2'000'000;
     for (int i = 0; i <= n; ++i) worst.update(sin_of, sinl_of, -10.0 + 20.0 * i / n);
-    INFO("worst x = " << worst.x);
+    INFO("worst: " << worst.ulp << " ulp at x = " << worst.at);
     CHECK(worst.ulp <= kMaxUlp);
 }
 
@@ -138,7 +138,7 @@ TEST_CASE("elementary::sin is within 2 ulp over its whole fast range |x| <= 1024
             worst.update(sin_of, sinl_of, std::min(x, 1024.0));
         }
     }
-    INFO("worst x = " << worst.x);
+    INFO("worst: " << worst.ulp << " ulp at x = " << worst.at);
     CHECK(worst.ulp <= kMaxUlp);
 }
 
@@ -155,7 +155,7 @@ TEST_CASE("elementary::sin is within 2 ulp next to every multiple of pi/2 up to 
         const double y = static_cast<double>((2 * k - 1) * std::numbers::pi_v<long double> / 4);
         for (int i = -3; i <= 3; ++i) worst.update(sin_of, sinl_of, step(y, i));
     }
-    INFO("worst x = " << worst.x);
+    INFO("worst: " << worst.ulp << " ulp at x = " << worst.at);
     CHECK(worst.ulp <= kMaxUlp);
 }
 

@@ -1,0 +1,13 @@
+# isbs::faults — the fault catalogue, runway conditions, redundancy configurations
+# and the monitor: what breaks and how it changes the plant.
+add_library(isbs_faults
+  configurations.cpp
+  fault_catalogue.cpp
+  fault_injector.cpp
+  fault_spec.cpp
+  run.cpp
+  runway_conditions.cpp
+  supply_monitor.cpp)
+add_library(isbs::faults ALIAS isbs_faults)
+target_include_directories(isbs_faults PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isbs_faults PUBLIC isbs::core isbs_compile_options)

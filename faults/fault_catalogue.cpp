@@ -1,0 +1,71 @@
+#include "fault_catalogue.h"
+
+#include <array>
+#include <string>
+
+namespace isbs {
+namespace {
+
+constexpr std::array<SeverityInfo, 1> kWear = {
+    SeverityInfo{"d", "-", 0.3, 0.0, 0.999, "volumetric-efficiency loss: eta_v <- eta_v (1 - d), d in [0, 1)"}};
+constexpr std::array<SeverityInfo, 1> kLeakage = {
+    SeverityInfo{"k", "-", 5.0, 1.0, 1e4, "pilot-leakage multiplier: C_pilot <- k C_pilot"}};
+constexpr std::array<SeverityInfo, 1> kPrecharge = {
+    SeverityInfo{"f", "-", 1.0, 0.0, 1.0, "fraction of gas lost: p0 <- p0 (1 - f); f = 1 leaves no gas"}};
+constexpr std::array<SeverityInfo, 1> kRelief = {
+    SeverityInfo{"k_stuck", "m^3/(s*Pa)", 1e-12, 0.0, 1e-8, "extra flow to tank K_stuck p_s"}};
+
+constexpr std::array<SensorModeInfo, 4> kWheelModes = {
+    SensorModeInfo{"bias", "rad/s", -1000, 1000, "w_m = w + value"},
+    SensorModeInfo{"scale", "-", -1, 10, "w_m = w (1 + value)"},
+    SensorModeInfo{"stuck", "", 0, 0, "w_m holds the last value read before the onset"},
+    SensorModeInfo{"dropout", "", 0, 0, "w_m reads 0"},
+};
+constexpr std::array<SensorModeInfo, 2> kGroundModes = {
+    SensorModeInfo{"bias", "m/s", -100, 100, "v_m = v + value"},
+    SensorModeInfo{"scale", "-", -1, 10, "v_m = v (1 + value)"},
+};
+
+constexpr std::array kCatalogue = {
+    FaultInfo{FaultKind::pump_shaft_shear, "pump-shaft-shear",
+              "the pump's drive shaft or gear shears: no pump flow, no pump torque", false, {}, {}},
+    FaultInfo{FaultKind::pump_wear, "pump-wear", "worn pump: lower volumetric efficiency (latent)", true, kWear, {}},
+    FaultInfo{FaultKind::servo_leakage, "servo-leakage", "pilot-stage / spool wear: more pilot leakage", false,
+              kLeakage, {}},
+    FaultInfo{FaultKind::accumulator_precharge_loss, "accumulator-precharge-loss",
+              "gas leaked out of the accumulator (latent)", true, kPrecharge, {}},
+    FaultInfo{FaultKind::relief_stuck_open, "relief-stuck-open", "the security valve sticks open: supply oil to tank",
+              false, kRelief, {}},
+    FaultInfo{FaultKind::shutoff_stuck_closed, "shutoff-stuck-closed",
+              "the shut-off valve sticks closed: the servo-valve receives no oil from any source", false, {}, {}},
+    FaultInfo{FaultKind::wheel_speed_sensor, "wheel-speed-sensor", "the braked wheel's speed sensor misreads", false,
+              {}, kWheelModes},
+    FaultInfo{FaultKind::ground_speed_sensor, "ground-speed-sensor", "the nose-wheel (ground speed) sensor misreads",
+              false, {}, kGroundModes},
+    FaultInfo{FaultKind::central_hydraulic_loss, "central-hydraulic-loss",
+              "the aircraft central hydraulic system is lost: the isbs+central fallback has no source", false, {}, {}},
+    FaultInfo{FaultKind::backup_motor_fail, "backup-motor-fail", "the backup motor never engages", false, {}, {}},
+};
+
+}  // namespace
+
+std::span<const FaultInfo> fault_catalogue() { return kCatalogue; }
+
+const FaultInfo& fault_info(FaultKind kind) { return kCatalogue[static_cast<std::size_t>(kind)]; }
+
+const FaultInfo* find_fault(std::string_view id) {
+    for (const auto& info : kCatalogue)
+        if (info.id == id) return &info;
+    return nullptr;
+}
+
+std::string_view fault_id_list() {
+    static const std::string list = [] {
+        std::string ids;
+        for (const auto& info : kCatalogue) ids += (ids.empty() ? "" : ", ") + std::string(info.id);
+        return ids;
+    }();
+    return list;
+}
+
+}  // namespace isbs

@@ -1,0 +1,59 @@
+#pragma once
+// The fault catalogue (FAULTS.md §1) as typed data: every fault the plant can
+// suffer, with its severity parameters (unit, default, allowed range) and doc.
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace isbs {
+
+enum class FaultKind {
+    pump_shaft_shear,
+    pump_wear,
+    servo_leakage,
+    accumulator_precharge_loss,
+    relief_stuck_open,
+    shutoff_stuck_closed,
+    wheel_speed_sensor,
+    ground_speed_sensor,
+    central_hydraulic_loss,
+    backup_motor_fail,
+};
+
+/// A numeric severity parameter of a fault.
+struct SeverityInfo {
+    std::string_view key;
+    std::string_view unit;
+    double default_value;
+    double min_value;   ///< allowed range, inclusive
+    double max_value;
+    std::string_view doc;
+};
+
+/// A sensor-fault mode; `value_unit` empty when the mode takes no value.
+struct SensorModeInfo {
+    std::string_view name;
+    std::string_view value_unit;
+    double min_value;
+    double max_value;
+    std::string_view doc;
+};
+
+struct FaultInfo {
+    FaultKind kind;
+    std::string_view id;
+    std::string_view doc;
+    bool latent;                                 ///< present from touchdown; takes no onset
+    std::span<const SeverityInfo> severities;
+    std::span<const SensorModeInfo> modes;       ///< sensor faults only
+};
+
+std::span<const FaultInfo> fault_catalogue();
+const FaultInfo& fault_info(FaultKind kind);
+const FaultInfo* find_fault(std::string_view id);
+
+/// The ids, comma-separated, for error messages.
+std::string_view fault_id_list();
+
+}  // namespace isbs

@@ -1,0 +1,91 @@
+#include "fault_injector.h"
+
+#include <cmath>
+
+namespace isbs {
+
+FaultInjector::FaultInjector(const Parameters& plant, Configuration configuration, std::span<const FaultSpec> faults,
+                             double period_s)
+    : plant_(plant), configuration_(configuration), monitor_(plant.monitor) {
+    faults_.reserve(faults.size());
+    for (const FaultSpec& spec : faults) {
+        // A fault acts from the first controller tick at or after its onset.
+        const auto onset_tick = static_cast<long>(std::ceil(spec.onset_s / period_s - 1e-9));
+        faults_.push_back({spec, onset_tick < 0 ? 0 : onset_tick});
+    }
+}
+
+bool FaultInjector::any_active(FaultKind kind, long tick) const {
+    for (const ActiveFault& fault : faults_)
+        if (fault.spec.kind == kind && active(fault, tick)) return true;
+    return false;
+}
+
+double FaultInjector::corrupt(ActiveFault& fault, long tick, double reading) const {
+    if (!active(fault, tick)) {
+        fault.stuck_reading = reading;  // the last value read before the onset
+        return reading;
+    }
+    if (tick == 0) fault.stuck_reading = reading;
+    const std::string_view mode = fault.spec.info().modes[static_cast<std::size_t>(fault.spec.mode)].name;
+    if (mode == "bias") return reading + fault.spec.mode_value;
+    if (mode == "scale") return reading * (1.0 + fault.spec.mode_value);
+    if (mode == "stuck") return fault.stuck_reading;
+    return 0.0;  // dropout
+}
+
+SensedSignals FaultInjector::sense(long tick, double, const State& y) {
+    SensedSignals sensed{y[kGroundSpeed], y[kWheelSpeed]};
+    for (ActiveFault& fault : faults_) {
+        if (fault.spec.kind == FaultKind::ground_speed_sensor)
+            sensed.ground_speed_mps = corrupt(fault, tick, sensed.ground_speed_mps);
+        else if (fault.spec.kind == FaultKind::wheel_speed_sensor)
+            sensed.wheel_speed_radps = corrupt(fault, tick, sensed.wheel_speed_radps);
+    }
+    return sensed;
+}
+
+void FaultInjector::modify(long tick, double time_s, const State& y, const SensedSignals& sensed,
+                           const ControllerCommand& command, PlantModifiers& modifiers) {
+    modifiers = PlantModifiers{};
+
+    // Faults of the plant itself.
+    for (const ActiveFault& fault : faults_) {
+        if (!active(fault, tick)) continue;
+        switch (fault.spec.kind) {
+            case FaultKind::pump_shaft_shear: modifiers.pump_drive_intact = false; break;
+            case FaultKind::servo_leakage: modifiers.pilot_leak_factor *= fault.spec.severity[0]; break;
+            case FaultKind::relief_stuck_open: modifiers.extra_supply_leak_m3pspa += fault.spec.severity[0]; break;
+            case FaultKind::shutoff_stuck_closed: modifiers.servo_supply_blocked = true; break;
+            default: break;  // latent faults act on the plant's parameters; the rest below
+        }
+    }
+
+    // The configuration's backup source.
+    monitor_.update(time_s, y[kSupplyPressure], sensed.ground_speed_mps, command.braking);
+    const std::optional<double> trip_s = monitor_.trip_time_s();
+    const auto engaged_after = [&](double delay_s) { return trip_s && time_s >= *trip_s + delay_s - 1e-9; };
+    const auto drive = [&](const MotorParameters& motor) {
+        modifiers.motor_on = true;
+        modifiers.motor = {motor.power_max_w, motor.flow_max_m3ps, motor.efficiency};
+    };
+    switch (configuration_) {
+        case Configuration::isbs: break;
+        case Configuration::aux_motor:
+            if (command.braking && sensed.ground_speed_mps < plant_.aux_motor.on_speed_mps) drive(plant_.aux_motor.motor);
+            break;
+        case Configuration::backup_motor:
+            if (engaged_after(plant_.backup_motor.engage_time_s) && !any_active(FaultKind::backup_motor_fail, tick))
+                drive(plant_.backup_motor.motor);
+            break;
+        case Configuration::central:
+            if (engaged_after(plant_.central.switch_time_s)) {
+                modifiers.central_connected = true;
+                const bool lost = any_active(FaultKind::central_hydraulic_loss, tick);
+                modifiers.central = {lost ? 0.0 : plant_.central.supply_pressure_pa, plant_.central.line_gain_m3pssqrtpa};
+            }
+            break;
+    }
+}
+
+}  // namespace isbs

@@ -1,0 +1,48 @@
+#pragma once
+// The one injection point of faults and backup sources into a landing: a
+// LandingHooks that corrupts the sensed signals and sets the plant modifiers each
+// tick from the run's faults (each from its onset) and configuration.
+
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "configurations.h"
+#include "fault_spec.h"
+#include "landing_hooks.h"
+#include "parameters.h"
+#include "supply_monitor.h"
+
+namespace isbs {
+
+class FaultInjector : public LandingHooks {
+public:
+    /// `plant` supplies the monitor's and backup sources' parameters; `period_s` is the tick.
+    FaultInjector(const Parameters& plant, Configuration configuration, std::span<const FaultSpec> faults,
+                  double period_s);
+
+    SensedSignals sense(long tick, double time_s, const State& y) override;
+    void modify(long tick, double time_s, const State& y, const SensedSignals& sensed,
+                const ControllerCommand& command, PlantModifiers& modifiers) override;
+
+    std::optional<double> monitor_trip_time_s() const { return monitor_.trip_time_s(); }
+
+private:
+    struct ActiveFault {
+        FaultSpec spec;
+        long onset_tick;              ///< the first tick at or after the onset
+        double stuck_reading = 0.0;   ///< a stuck sensor's held value
+    };
+
+    bool active(const ActiveFault& fault, long tick) const { return tick >= fault.onset_tick; }
+    bool any_active(FaultKind kind, long tick) const;
+    /// A sensor fault's reading from the (possibly already corrupted) `reading`.
+    double corrupt(ActiveFault& fault, long tick, double reading) const;
+
+    const Parameters& plant_;
+    Configuration configuration_;
+    std::vector<ActiveFault> faults_;
+    SupplyMonitor monitor_;
+};
+
+}  // namespace isbs

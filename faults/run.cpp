@@ -1,0 +1,28 @@
+#include "run.h"
+
+#include "fault_injector.h"
+#include "runway_conditions.h"
+
+namespace isbs {
+
+Parameters prepare_plant(const RunSpec& spec) {
+    Parameters plant = spec.plant;
+    if (!spec.runway.empty()) plant.runway = require_runway_condition(spec.runway, "runway").coefficients;
+    for (const FaultSpec& fault : spec.faults) {
+        if (fault.kind == FaultKind::pump_wear) plant.pump.eta_volumetric *= 1.0 - fault.severity[0];
+        if (fault.kind == FaultKind::accumulator_precharge_loss) plant.accumulator.precharge_pa *= 1.0 - fault.severity[0];
+    }
+    return plant;
+}
+
+RunOutcome simulate_run(const RunSpec& spec, const ControllerDesign& design, const IntegratorSettings& settings,
+                        LandingWorkspace& workspace, TickObserver* observer) {
+    const Parameters plant = prepare_plant(spec);
+    FaultInjector injector(plant, spec.configuration, spec.faults, design.nominal.controller.period_s);
+    RunOutcome outcome;
+    outcome.landing = simulate_landing(plant, design, settings, workspace, observer, &injector);
+    outcome.monitor_trip_time_s = injector.monitor_trip_time_s();
+    return outcome;
+}
+
+}  // namespace isbs

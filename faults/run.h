@@ -1,0 +1,36 @@
+#pragma once
+// One landing of a campaign or of `isbs simulate`: the scenario the controller
+// believes, the plant it actually meets (sampled inputs, runway condition, latent
+// faults), the faults with their onsets, and the redundancy configuration.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "configurations.h"
+#include "fault_spec.h"
+#include "landing.h"
+
+namespace isbs {
+
+struct RunSpec {
+    Parameters plant;                     ///< the scenario with any sampled inputs (before runway and faults)
+    std::string runway;                   ///< runway condition; empty: the scenario's own coefficients
+    std::vector<FaultSpec> faults;
+    Configuration configuration = Configuration::isbs;
+};
+
+struct RunOutcome {
+    LandingResult landing;
+    std::optional<double> monitor_trip_time_s;
+};
+
+/// The true plant of a run: the runway condition's coefficients and the latent
+/// faults (pump wear, precharge loss) applied to `spec.plant`.
+Parameters prepare_plant(const RunSpec& spec);
+
+/// Simulates the run; `design` holds the controller's nominal model.
+RunOutcome simulate_run(const RunSpec& spec, const ControllerDesign& design, const IntegratorSettings& settings,
+                        LandingWorkspace& workspace, TickObserver* observer = nullptr);
+
+}  // namespace isbs
