@@ -42,8 +42,8 @@ int run_faults() {
 void print_parameters(std::string_view prefix) {
     for (const auto& info : parameter_table())
         if (info.key.starts_with(prefix))
-            std::cout << "      " << info.key << " = " << format_number(info.default_value) << " " << info.unit << "  "
-                      << info.doc << '\n';
+            std::cout << "      " << info.key << " = " << format_number(info.default_value)
+                      << (info.unit == "-" ? "" : " " + std::string(info.unit)) << "  " << info.doc << '\n';
 }
 
 int run_configs() {

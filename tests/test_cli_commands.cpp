@@ -110,3 +110,34 @@ TEST_CASE("cli: docs/parameters.md is the current parameter table", "[cli][docs]
     INFO("regenerate docs/parameters.md with `isbs params --markdown` (see its header)");
     CHECK_THAT(doc, Catch::EndsWith(run.out));
 }
+
+TEST_CASE("cli: simulate with a configuration, runway and faults reports them", "[cli][faults]") {
+    const auto run = run_isbs(
+        "simulate --json --config isbs+backup-motor --runway wet --fault pump-shaft-shear@10 --fault servo-leakage:k=2");
+    REQUIRE(run.exit_code == 0);
+    CHECK_THAT(run.out, Catch::Contains("\"configuration\": \"isbs+backup-motor\""));
+    CHECK_THAT(run.out, Catch::Contains("\"runway\": \"wet\""));
+    CHECK_THAT(run.out, Catch::Contains("\"pump-shaft-shear@10\",") && Catch::Contains("\"servo-leakage:k=2\""));
+    CHECK_THAT(run.out, Catch::Contains("\"monitor_trip_time_s\": 1"));
+    const auto healthy = run_isbs("simulate --json");
+    CHECK_THAT(healthy.out, Catch::Contains("\"monitor_trip_time_s\": null") && Catch::Contains("\"faults\": []"));
+}
+
+TEST_CASE("cli: faults lists the catalogue with parameters, units and ranges", "[cli][faults]") {
+    const auto run = run_isbs("faults");
+    REQUIRE(run.exit_code == 0);
+    for (const char* text : {"pump-shaft-shear", "pump-wear  (latent", "d = 0.3  [0, 0.999]", "servo-leakage",
+                             "k = 5  [1, 10000]", "k_stuck = 1e-12  [0, 1e-08] m^3/(s*Pa)",
+                             "mode=bias,value in [-1000, 1000] rad/s", "mode=dropout", "backup-motor-fail",
+                             "icy  B=4 C=2 D=0.035 E=1"})
+        CHECK_THAT(run.out, Catch::Contains(text));
+}
+
+TEST_CASE("cli: configs lists the configurations and their parameters", "[cli][faults]") {
+    const auto run = run_isbs("configs");
+    REQUIRE(run.exit_code == 0);
+    for (const char* text : {"isbs  (paper Fig. 2)", "isbs+aux-motor  (paper Fig. 3)", "aux_motor.power_max = 150 W",
+                             "backup_motor.t_engage = 0.3 s", "central.p_supply = 20700000 Pa", "monitor.p_low = 9e+06 Pa",
+                             "motors.p_floor"})
+        CHECK_THAT(run.out, Catch::Contains(text));
+}

@@ -67,3 +67,15 @@ TEST_CASE("cli: a failed trace write leaves no file behind", "[cli][errors]") {
     CHECK(run.exit_code != 0);
     CHECK_THAT(run.err, Catch::Contains("missing-dir/trace.csv"));
 }
+
+TEST_CASE("cli: bad fault specs, runway conditions and configurations exit 2 naming the culprit", "[cli][errors][faults]") {
+    check_error("simulate --fault pump-shear", "isbs: error: --fault pump-shear: unknown fault 'pump-shear' (faults: ");
+    check_error("simulate --fault servo-leakage:k=0.1",
+                "isbs: error: --fault servo-leakage:k=0.1: servo-leakage: k = 0.1 out of range: allowed range [1, 10000]");
+    check_error("simulate --fault pump-wear:d=0.2@3", "pump-wear: is latent (present from touchdown) and takes no onset");
+    check_error("simulate --runway slushy",
+                "isbs: error: --runway: unknown runway condition 'slushy' (conditions: dry, wet, snow, icy)");
+    check_error("simulate --config isbs+battery",
+                "isbs: error: --config: unknown configuration 'isbs+battery' (configurations: isbs, isbs+aux-motor, "
+                "isbs+backup-motor, isbs+central)");
+}
