@@ -19,6 +19,8 @@ find_package(CLI11 REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(faults)
+add_subdirectory(campaigns)
+add_subdirectory(reports)
 add_subdirectory(cli)
 
 option(ISBS_BUILD_TESTS "Build the test suite" ON)

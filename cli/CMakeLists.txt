@@ -7,10 +7,13 @@ add_executable(isbs
   command_bench.cpp
   command_catalogues.cpp
   command_params.cpp
+  command_replay.cpp
+  command_run.cpp
   command_simulate.cpp
   command_size.cpp
   landing_json.cpp
+  progress.cpp
   scenario_options.cpp)
 target_include_directories(isbs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(isbs PRIVATE isbs::faults isbs::core isbs_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(isbs PRIVATE isbs::reports isbs::campaigns isbs::faults isbs::core isbs_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json
                       OpenMP::OpenMP_CXX)

@@ -16,5 +16,7 @@ Command add_size(CLI::App& app);
 Command add_bench(CLI::App& app);
 Command add_faults(CLI::App& app);
 Command add_configs(CLI::App& app);
+Command add_run(CLI::App& app);
+Command add_replay(CLI::App& app);
 
 }  // namespace isbs::cli

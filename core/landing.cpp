@@ -13,6 +13,7 @@ std::string_view status_name(LandingStatus status) {
         case LandingStatus::ok: return "ok";
         case LandingStatus::not_stopped: return "not-stopped";
         case LandingStatus::numerical_failure: return "numerical-failure";
+        case LandingStatus::overrun: return "overrun";
     }
     return "unknown";
 }
@@ -59,9 +60,10 @@ LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& 
 
         metrics.sample_state(t, y);
         const bool stopped = y[kGroundSpeed] <= plant.run.stop_speed_mps;
-        if (stopped || t >= plant.run.max_time_s) {
+        const bool overrun = plant.run.max_distance_m > 0 && y[kDistance] > plant.run.max_distance_m;
+        if (stopped || overrun || t >= plant.run.max_time_s) {
             result.stopped = stopped;
-            result.status = stopped ? LandingStatus::ok : LandingStatus::not_stopped;
+            result.status = stopped ? LandingStatus::ok : overrun ? LandingStatus::overrun : LandingStatus::not_stopped;
             if (observer) observer->on_tick({t, y, held, command});
             break;
         }

@@ -9,7 +9,9 @@
 
 namespace isbs {
 
-enum class LandingStatus { ok, not_stopped, numerical_failure };
+/// ok: stopped; not_stopped: still rolling at run.t_max; overrun: passed run.x_max;
+/// numerical_failure: the integration failed.
+enum class LandingStatus { ok, not_stopped, numerical_failure, overrun };
 
 std::string_view status_name(LandingStatus status);
 

@@ -103,6 +103,7 @@ const std::array kTable = {
     ParameterInfo{"run.v0", "m/s", 80, 0.1, 1e3, "touchdown ground speed", ISBS_FIELD(run.touchdown_speed_mps)},
     ParameterInfo{"run.v_stop", "m/s", 0.3, 1e-3, 100, "'stopped' threshold", ISBS_FIELD(run.stop_speed_mps)},
     ParameterInfo{"run.t_max", "s", 120, 0.01, 1e6, "give-up time", ISBS_FIELD(run.max_time_s)},
+    ParameterInfo{"run.x_max", "m", 0, 0, 1e6, "the run ends as an overrun once x passes this; 0: no limit", ISBS_FIELD(run.max_distance_m)},
     ParameterInfo{"run.hold_speed_time", "s", 0, 0, 1e5, "v is held at v0 until this time (test-bench drum); 0: none", ISBS_FIELD(run.hold_speed_time_s)},
 
     ParameterInfo{"metrics.lock_slip", "-", 0.95, 0.1, 1, "a wheel counts as locked at true slip >= this, while anti-skid is on", ISBS_FIELD(metrics.lock_slip)},

@@ -104,6 +104,7 @@ struct RunParameters {
     double stop_speed_mps;
     double max_time_s;
     double hold_speed_time_s;  ///< test-bench drum: v reset to v0 at ticks before this
+    double max_distance_m;     ///< the run ends (an overrun) once x passes this; 0: no limit
 };
 
 /// The supply-pressure monitor of the redundancy configurations (FAULTS.md §3).

@@ -11,17 +11,21 @@ add_executable(isbs_tests
   test_cli_errors.cpp
   test_cli_commands.cpp
   test_controller.cpp
+  test_distributions.cpp
   test_energy_balance.cpp
   test_fault_specs.cpp
   test_faults.cpp
   test_hydraulics.cpp
   test_integrator.cpp
+  test_intervals.cpp
   test_parameters.cpp
+  test_quantiles.cpp
   test_redundancy.cpp
   test_reference_scenarios.cpp
   test_scenarios.cpp
   test_sizing.cpp)
-target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::faults isbs::core isbs_compile_options)
+target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core
+                      isbs_compile_options)
 target_compile_definitions(isbs_tests PRIVATE
   ISBS_EXECUTABLE="$<TARGET_FILE:isbs>"
   ISBS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,17 @@
+# isbs::campaigns — campaign files, distributions, counter-based random streams,
+# strata, the parallel engine and its checkpoint.
+find_package(OpenMP REQUIRED)
+add_library(isbs_campaigns
+  campaign_file.cpp
+  campaign_toml.cpp
+  checkpoint.cpp
+  distribution.cpp
+  engine.cpp
+  record_reader.cpp
+  run_record.cpp
+  sampler.cpp
+  strata.cpp)
+add_library(isbs::campaigns ALIAS isbs_campaigns)
+target_include_directories(isbs_campaigns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isbs_campaigns PUBLIC isbs::faults isbs_compile_options tomlplusplus::tomlplusplus
+                      PRIVATE OpenMP::OpenMP_CXX)

@@ -1,0 +1,80 @@
+#pragma once
+// A campaign as validated data (FAULTS.md §4): the scenario and configurations, how
+// many landings, the uncertain inputs, the faults with their probabilities, onsets
+// and severities, the runway available, the estimation mode and the criteria.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "configurations.h"
+#include "distribution.h"
+#include "fault_catalogue.h"
+#include "scenario.h"
+
+namespace isbs {
+
+enum class CampaignMode { monte_carlo, stratified, importance };
+
+/// One uncertain input: a parameter key of the table, or `runway` (categorical).
+struct CampaignInput {
+    std::string key;                 ///< parameter key, or "runway"
+    Distribution distribution;
+    bool is_runway() const { return key == "runway"; }
+};
+
+/// A distribution or fixed value of one fault parameter (a severity, or a sensor's `value`).
+struct FaultParameterDraw {
+    std::string key;
+    Distribution distribution;
+};
+
+struct CampaignFault {
+    FaultKind kind;
+    std::string name;                ///< id, or id#n for the n-th entry of the same id (n ≥ 2)
+    double probability;              ///< per landing
+    Distribution onset_s;            ///< fixed 0 when not given
+    std::vector<FaultParameterDraw> parameters;
+    Distribution mode;               ///< sensor faults: categorical over mode names (fixed mode: one name)
+};
+
+enum class CriterionPer { landing, flight_hour };
+
+struct Criterion {
+    std::string name;
+    std::string metric;
+    CriterionPer per = CriterionPer::landing;
+    std::optional<double> max;
+    std::optional<double> min;
+    double confidence;
+    std::string stratum;             ///< "" = all runs; "no-fault" = runs without faults
+    std::optional<Configuration> configuration;  ///< nullopt: must hold in every configuration
+    int line = 0;                    ///< where it was declared
+};
+
+struct Campaign {
+    std::string file;                ///< the campaign file as given
+    std::string file_hash;           ///< FNV-1a of its bytes, hex
+    std::string name;
+    Scenario scenario;               ///< with [set] applied (the nominal model)
+    std::vector<Configuration> configurations;
+    long runs = 0;                   ///< per configuration (per stratum when stratified)
+    unsigned long long seed = 0;
+    double runway_length_m = 0;
+    double overrun_margin_m = 0;     ///< a run ends once it is this far past the runway end
+    CampaignMode mode = CampaignMode::monte_carlo;
+    int max_order = 2;               ///< stratified
+    double bias = 1000;              ///< importance: q = min(bias p, importance_cap)
+    double importance_cap = 0.5;
+    double flight_hours = 2;         ///< flight hours per landing
+    double confidence = 0.95;
+    std::optional<double> target_half_width;   ///< stop when the overrun interval is this narrow
+    std::optional<double> max_wall_time_s;     ///< stop after this long (then not reproducible)
+    std::vector<CampaignInput> inputs;
+    std::vector<CampaignFault> faults;
+    std::vector<Criterion> criteria;
+};
+
+std::string_view mode_name(CampaignMode mode);
+
+}  // namespace isbs

@@ -1,0 +1,415 @@
+#include "campaign_file.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "campaign_toml.h"
+#include "fault_spec.h"
+#include "parameter_table.h"
+#include "runway_conditions.h"
+
+namespace isbs {
+
+using namespace campaign_toml;
+
+namespace {
+
+std::string fnv1a_hex(const std::string& bytes) {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    for (const char c : bytes) {
+        hash ^= static_cast<unsigned char>(c);
+        hash *= 0x100000001b3ULL;
+    }
+    static const char* digits = "0123456789abcdef";
+    std::string hex(16, '0');
+    for (int i = 15; i >= 0; --i, hash >>= 4) hex[static_cast<std::size_t>(i)] = digits[hash & 0xF];
+    return hex;
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in || !std::filesystem::is_regular_file(path)) throw InputError({path, 0, ""}, "cannot read the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::string range_of(double min, double max, std::string_view unit) {
+    std::ostringstream out;
+    out << "[" << min << ", " << max << "]" << (unit.empty() || unit == "-" ? "" : " " + std::string(unit));
+    return out.str();
+}
+
+/// The distribution's values must lie in [min, max] (the parameter's allowed range).
+void check_support(const Context& context, const toml::node& node, const std::string& key,
+                   const Distribution& distribution, double min, double max, std::string_view unit) {
+    const auto [low, high] = distribution_support(distribution);
+    if (low >= min && high <= max) return;
+    throw InputError(at(context, node, key),
+                     describe(distribution) + " reaches outside the allowed range " + range_of(min, max, unit) +
+                         (std::isinf(low) || std::isinf(high) ? "; bound it with min and max" : ""));
+}
+
+/// Stage 1: the tables and keys a campaign file may have.
+void check_shape(const Context& context, const toml::table& root) {
+    check_keys(context, root, "", {"campaign", "set", "inputs", "faults", "criteria"});
+    const toml::node* campaign = root.get("campaign");
+    if (!campaign || !campaign->is_table())
+        throw InputError({context.file, 1, "campaign"}, "a campaign file needs a [campaign] table");
+    check_keys(context, *campaign->as_table(), "campaign",
+               {"name", "scenario", "configurations", "runs", "seed", "runway_length_m", "overrun_margin_m", "mode",
+                "max_order", "bias", "importance_cap", "flight_hours", "confidence", "target_half_width",
+                "max_wall_time_s"});
+    for (const char* table : {"set", "inputs"})
+        if (const toml::node* node = root.get(table); node && !node->is_table())
+            throw InputError(at(context, *node, table), "expected a table");
+    for (const char* array : {"faults", "criteria"})
+        if (const toml::node* node = root.get(array); node && !node->is_array_of_tables())
+            throw InputError(at(context, *node, array), std::string("expected an array of tables ([[") + array + "]])");
+}
+
+const toml::node& required(const Context& context, const toml::table& table, const std::string& prefix,
+                           const char* key) {
+    if (const toml::node* node = table.get(key)) return *node;
+    throw InputError({context.file, static_cast<int>(table.source().begin.line), prefix + "." + key},
+                     "missing (required)");
+}
+
+void read_campaign_table(const Context& context, const toml::table& t, Campaign& c) {
+    c.name = text(context, required(context, t, "campaign", "name"), "campaign.name");
+    if (c.name.empty() || c.name.find('/') != std::string::npos)
+        throw InputError(at(context, *t.get("name"), "campaign.name"), "must be non-empty and contain no '/'");
+    c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
+    c.seed = static_cast<unsigned long long>(
+        integer(context, required(context, t, "campaign", "seed"), "campaign.seed", 0, 9007199254740991LL));
+    const auto positive = [&](const char* key, double& slot, double min, double max) {
+        const std::string full = std::string("campaign.") + key;
+        if (const toml::node* node = t.get(key)) {
+            slot = number(context, *node, full);
+            if (!(slot >= min && slot <= max))
+                throw InputError(at(context, *node, full), "value out of range: allowed range " + range_of(min, max, ""));
+        }
+    };
+    required(context, t, "campaign", "runway_length_m");
+    positive("runway_length_m", c.runway_length_m, 1, 1e5);
+    c.overrun_margin_m = 100;
+    positive("overrun_margin_m", c.overrun_margin_m, 0, 1e5);
+    positive("bias", c.bias, 1, 1e9);
+    positive("importance_cap", c.importance_cap, 1e-6, 0.99);
+    positive("flight_hours", c.flight_hours, 1e-3, 1e3);
+    positive("confidence", c.confidence, 0.5, 0.999999);
+    if (const toml::node* node = t.get("target_half_width")) {
+        double width = 0;
+        positive("target_half_width", width, 1e-15, 1);
+        (void)node;
+        c.target_half_width = width;
+    }
+    if (t.get("max_wall_time_s")) {
+        double seconds = 0;
+        positive("max_wall_time_s", seconds, 1e-3, 1e9);
+        c.max_wall_time_s = seconds;
+    }
+
+    if (const toml::node* node = t.get("mode")) {
+        const std::string mode = text(context, *node, "campaign.mode");
+        if (mode == "monte-carlo") c.mode = CampaignMode::monte_carlo;
+        else if (mode == "stratified") c.mode = CampaignMode::stratified;
+        else if (mode == "importance") c.mode = CampaignMode::importance;
+        else
+            throw InputError(at(context, *node, "campaign.mode"),
+                             "unknown mode '" + mode + "' (modes: monte-carlo, stratified, importance)");
+    }
+    if (const toml::node* node = t.get("max_order")) {
+        if (c.mode != CampaignMode::stratified)
+            throw InputError(at(context, *node, "campaign.max_order"), "only for mode = \"stratified\"");
+        c.max_order = static_cast<int>(integer(context, *node, "campaign.max_order", 0, 4));
+    }
+    if (const toml::node* node = t.get("bias"); node && c.mode != CampaignMode::importance)
+        throw InputError(at(context, *node, "campaign.bias"), "only for mode = \"importance\"");
+
+    c.configurations = {Configuration::isbs};
+    if (const toml::node* node = t.get("configurations")) {
+        const toml::array* ids = node->as_array();
+        if (!ids || ids->empty())
+            throw InputError(at(context, *node, "campaign.configurations"),
+                             "expected a non-empty array of configuration ids (" + configuration_list() + ")");
+        c.configurations.clear();
+        for (const toml::node& id : *ids) {
+            const InputLocation where = at(context, id, "campaign.configurations");
+            try {
+                const Configuration kind = require_configuration(text(context, id, "campaign.configurations"), "");
+                if (std::find(c.configurations.begin(), c.configurations.end(), kind) != c.configurations.end())
+                    throw InputError(where, "configuration listed twice");
+                c.configurations.push_back(kind);
+            } catch (const InputError& error) {
+                throw InputError(where, error.message());
+            }
+        }
+    }
+}
+
+void read_scenario(const Context& context, const toml::table& t, Campaign& c) {
+    std::string scenario = "paper-sim";
+    const toml::node* node = t.get("scenario");
+    if (node) scenario = text(context, *node, "campaign.scenario");
+    const bool builtin = [&] {
+        for (const auto& name : builtin_scenario_names())
+            if (name == scenario) return true;
+        return false;
+    }();
+    std::string path = scenario;
+    if (!builtin && std::filesystem::path(scenario).is_relative())
+        path = (std::filesystem::path(context.file).parent_path() / scenario).string();
+    try {
+        c.scenario = load_scenario(builtin ? scenario : path);
+    } catch (const InputError& error) {
+        if (!error.where().file.empty()) throw;
+        throw InputError(node ? at(context, *node, "campaign.scenario") : InputLocation{context.file, 1, "campaign.scenario"},
+                         error.message());
+    }
+    if (!builtin) c.file_hash = fnv1a_hex(c.file_hash + read_file(path));
+}
+
+void read_set(const Context& context, const toml::table& set, Campaign& c) {
+    for (const auto& [key, node] : set) {
+        const std::string k(key.str());
+        const InputLocation where = at(context, node, "set." + k);
+        require_parameter(k, where);
+        set_parameter(c.scenario.parameters, k, number(context, node, "set." + k), where);
+    }
+}
+
+void read_inputs(const Context& context, const toml::table& inputs, Campaign& c) {
+    for (const auto& [key, node] : inputs) {
+        const std::string k(key.str());
+        const std::string full = "inputs." + k;
+        CampaignInput input{k, distribution(context, node, full)};
+        if (input.is_runway()) {
+            if (input.distribution.kind != DistributionKind::categorical)
+                throw InputError(at(context, node, full),
+                                 "the runway is drawn from a categorical distribution over " + runway_condition_list());
+            for (const auto& name : input.distribution.names) require_runway_condition(name, full);
+        } else {
+            const ParameterInfo& info = require_parameter(k, at(context, node, full));
+            if (input.distribution.kind == DistributionKind::categorical)
+                throw InputError(at(context, node, full), "a numeric parameter needs a numeric distribution");
+            check_support(context, node, full, input.distribution, info.min_value, info.max_value, info.unit);
+        }
+        c.inputs.push_back(std::move(input));
+    }
+}
+
+void read_fault(const Context& context, const toml::table& t, std::size_t index, Campaign& c) {
+    const std::string prefix = "faults[" + std::to_string(index + 1) + "]";
+    const std::string id = text(context, required(context, t, prefix, "id"), prefix + ".id");
+    const FaultInfo* info = find_fault(id);
+    if (!info)
+        throw InputError(at(context, *t.get("id"), prefix + ".id"),
+                         "unknown fault '" + id + "' (faults: " + std::string(fault_id_list()) + ")");
+
+    std::vector<std::string_view> allowed = {"id", "probability"};
+    if (!info->latent) allowed.push_back("onset_s");
+    for (const auto& severity : info->severities) allowed.push_back(severity.key);
+    if (!info->modes.empty()) {
+        allowed.push_back("mode");
+        allowed.push_back("value");
+    }
+    for (const auto& [key, node] : t) {
+        if (std::find(allowed.begin(), allowed.end(), key.str()) != allowed.end()) continue;
+        std::string list;
+        for (const auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        const std::string why = key.str() == "onset_s" ? " is latent (present from touchdown) and takes no onset; "
+                                                       : " has no key '" + std::string(key.str()) + "'; ";
+        throw InputError(at(context, node, prefix + "." + std::string(key.str())), id + why + "allowed: " + list);
+    }
+
+    CampaignFault fault;
+    fault.kind = info->kind;
+    int same = 0;
+    for (const auto& earlier : c.faults) same += earlier.kind == info->kind ? 1 : 0;
+    fault.name = same == 0 ? id : id + "#" + std::to_string(same + 1);
+    const toml::node& probability = required(context, t, prefix, "probability");
+    fault.probability = number(context, probability, prefix + ".probability");
+    if (!(fault.probability >= 0 && fault.probability <= 1))
+        throw InputError(at(context, probability, prefix + ".probability"),
+                         "a probability per landing must lie in [0, 1]");
+
+    fault.onset_s = fixed_distribution(0.0);
+    if (const toml::node* node = t.get("onset_s")) {
+        fault.onset_s = distribution(context, *node, prefix + ".onset_s");
+        check_support(context, *node, prefix + ".onset_s", fault.onset_s, 0, 1e6, "s");
+    }
+    for (const auto& severity : info->severities) {
+        Distribution draw = fixed_distribution(severity.default_value);
+        if (const toml::node* node = t.get(severity.key)) {
+            const std::string full = prefix + "." + std::string(severity.key);
+            draw = distribution(context, *node, full);
+            check_support(context, *node, full, draw, severity.min_value, severity.max_value, severity.unit);
+        }
+        fault.parameters.push_back({std::string(severity.key), draw});
+    }
+    if (!info->modes.empty()) {
+        const std::string mode_key = prefix + ".mode";
+        const toml::node& mode = required(context, t, prefix, "mode");
+        if (mode.is_string()) {
+            fault.mode = categorical_distribution({text(context, mode, mode_key)}, {1.0});
+        } else {
+            fault.mode = distribution(context, mode, mode_key);
+            if (fault.mode.kind != DistributionKind::categorical)
+                throw InputError(at(context, mode, mode_key), "expected a mode name or a categorical over mode names");
+        }
+        bool any_valued = false;
+        for (const auto& name : fault.mode.names) {
+            FaultSpec probe = default_fault(info->kind);
+            set_fault_parameter(probe, "mode", name, at(context, mode, mode_key));
+            any_valued = any_valued || !info->modes[static_cast<std::size_t>(probe.mode)].value_unit.empty();
+        }
+        Distribution value = fixed_distribution(0.0);
+        if (const toml::node* node = t.get("value")) {
+            if (!any_valued)
+                throw InputError(at(context, *node, prefix + ".value"), "the mode(s) given take no value");
+            value = distribution(context, *node, prefix + ".value");
+            for (const auto& name : fault.mode.names) {
+                FaultSpec probe = default_fault(info->kind);
+                set_fault_parameter(probe, "mode", name, {});
+                const SensorModeInfo& m = info->modes[static_cast<std::size_t>(probe.mode)];
+                if (!m.value_unit.empty())
+                    check_support(context, *node, prefix + ".value", value, m.min_value, m.max_value, m.value_unit);
+            }
+        } else if (any_valued) {
+            throw InputError({context.file, static_cast<int>(t.source().begin.line), prefix + ".value"},
+                             "missing (required for mode bias or scale)");
+        }
+        fault.parameters.push_back({"value", value});
+    }
+    c.faults.push_back(std::move(fault));
+}
+
+constexpr std::string_view kProbabilityMetrics[] = {"overrun_probability", "failure_overrun_probability",
+                                                    "performance_overrun_probability"};
+
+bool is_probability_metric(std::string_view metric) {
+    return std::find(std::begin(kProbabilityMetrics), std::end(kProbabilityMetrics), metric) !=
+           std::end(kProbabilityMetrics);
+}
+
+/// The statistic metrics: <quantity>_<stat>_<unit>.
+bool is_statistic_metric(std::string_view metric) {
+    for (const std::string_view quantity : {"stop_distance_", "brake_pressure_"}) {
+        if (!metric.starts_with(quantity)) continue;
+        const std::string_view unit = quantity == "stop_distance_" ? "_m" : "_pa";
+        if (!metric.ends_with(unit)) return false;
+        const std::string_view stat =
+            metric.substr(quantity.size(), metric.size() - quantity.size() - unit.size());
+        for (const std::string_view s : {"mean", "sd", "p50", "p90", "p95", "p99", "p999", "max", "min"})
+            if (stat == s) return true;
+    }
+    return false;
+}
+
+void read_criterion(const Context& context, const toml::table& t, std::size_t index, Campaign& c) {
+    const std::string prefix = "criteria[" + std::to_string(index + 1) + "]";
+    check_keys(context, t, prefix, {"name", "metric", "per", "max", "min", "confidence", "stratum", "configuration"});
+    Criterion criterion;
+    criterion.line = static_cast<int>(t.source().begin.line);
+    criterion.name = text(context, required(context, t, prefix, "name"), prefix + ".name");
+    const toml::node& metric = required(context, t, prefix, "metric");
+    criterion.metric = text(context, metric, prefix + ".metric");
+    const bool probability = is_probability_metric(criterion.metric);
+    if (!probability && !is_statistic_metric(criterion.metric) && criterion.metric != "numerical_failures")
+        throw InputError(at(context, metric, prefix + ".metric"),
+                         "unknown metric '" + criterion.metric +
+                             "' (metrics: overrun_probability, failure_overrun_probability, "
+                             "performance_overrun_probability, numerical_failures, "
+                             "stop_distance_{mean,sd,p50,p90,p95,p99,p999,max,min}_m, "
+                             "brake_pressure_{mean,sd,p50,p90,p95,p99,p999,max,min}_pa)");
+    if (const toml::node* node = t.get("per")) {
+        const std::string per = text(context, *node, prefix + ".per");
+        if (per == "flight-hour") criterion.per = CriterionPer::flight_hour;
+        else if (per != "landing")
+            throw InputError(at(context, *node, prefix + ".per"), "unknown '" + per + "' (per: landing, flight-hour)");
+        if (!probability)
+            throw InputError(at(context, *node, prefix + ".per"), "only probability metrics are per landing or hour");
+    }
+    if (const toml::node* node = t.get("max")) criterion.max = number(context, *node, prefix + ".max");
+    if (const toml::node* node = t.get("min")) criterion.min = number(context, *node, prefix + ".min");
+    if (!criterion.max && !criterion.min)
+        throw InputError({context.file, criterion.line, prefix + ".max"}, "a criterion needs max, min or both");
+    if (criterion.max && criterion.min && *criterion.min > *criterion.max)
+        throw InputError(at(context, *t.get("min"), prefix + ".min"), "min is above max");
+    criterion.confidence = c.confidence;
+    if (const toml::node* node = t.get("confidence")) {
+        criterion.confidence = number(context, *node, prefix + ".confidence");
+        if (!(criterion.confidence >= 0.5 && criterion.confidence <= 0.999999))
+            throw InputError(at(context, *node, prefix + ".confidence"), "allowed range [0.5, 0.999999]");
+    }
+    if (const toml::node* node = t.get("stratum")) {
+        criterion.stratum = text(context, *node, prefix + ".stratum");
+        if (criterion.stratum != "no-fault" && criterion.stratum != "all")
+            throw InputError(at(context, *node, prefix + ".stratum"), "unknown stratum '" + criterion.stratum +
+                                                                          "' (strata: all, no-fault)");
+    }
+    if (const toml::node* node = t.get("configuration")) {
+        try {
+            const Configuration kind = require_configuration(text(context, *node, prefix + ".configuration"), "");
+            if (std::find(c.configurations.begin(), c.configurations.end(), kind) == c.configurations.end())
+                throw InputError({}, "not among campaign.configurations");
+            criterion.configuration = kind;
+        } catch (const InputError& error) {
+            throw InputError(at(context, *node, prefix + ".configuration"), error.message());
+        }
+    }
+    c.criteria.push_back(std::move(criterion));
+}
+
+}  // namespace
+
+std::string_view mode_name(CampaignMode mode) {
+    switch (mode) {
+        case CampaignMode::monte_carlo: return "monte-carlo";
+        case CampaignMode::stratified: return "stratified";
+        case CampaignMode::importance: return "importance";
+    }
+    return "unknown";
+}
+
+Campaign parse_campaign(const std::string& text_bytes, const std::string& path) {
+    const Context context{path};
+    toml::table root;
+    try {
+        root = toml::parse(text_bytes, path);
+    } catch (const toml::parse_error& error) {
+        throw InputError({path, static_cast<int>(error.source().begin.line), ""},
+                         "TOML syntax error: " + std::string(error.description()));
+    }
+    check_shape(context, root);
+
+    Campaign c;
+    c.file = path;
+    c.file_hash = fnv1a_hex(text_bytes);
+    const toml::table& campaign = *root.get("campaign")->as_table();
+    read_campaign_table(context, campaign, c);
+    read_scenario(context, campaign, c);
+    if (const toml::node* set = root.get("set")) read_set(context, *set->as_table(), c);
+    // The run ends as an overrun once past the runway and its margin.
+    if (c.scenario.parameters.run.max_distance_m == 0)
+        c.scenario.parameters.run.max_distance_m = c.runway_length_m + c.overrun_margin_m;
+    if (const toml::node* inputs = root.get("inputs")) read_inputs(context, *inputs->as_table(), c);
+    if (const toml::node* faults = root.get("faults")) {
+        std::size_t index = 0;
+        for (const toml::node& fault : *faults->as_array()) read_fault(context, *fault.as_table(), index++, c);
+    }
+    if (const toml::node* criteria = root.get("criteria")) {
+        std::size_t index = 0;
+        for (const toml::node& criterion : *criteria->as_array())
+            read_criterion(context, *criterion.as_table(), index++, c);
+    }
+    return c;
+}
+
+Campaign load_campaign(const std::string& path) { return parse_campaign(read_file(path), path); }
+
+}  // namespace isbs

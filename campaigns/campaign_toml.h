@@ -1,0 +1,43 @@
+#pragma once
+// Helpers for reading TOML nodes into campaign values with file:line:key errors.
+
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "distribution.h"
+#include "input_error.h"
+
+namespace isbs::campaign_toml {
+
+struct Context {
+    std::string file;
+};
+
+InputLocation at(const Context& context, const toml::node& node, const std::string& key);
+
+/// The node as a number (integer or float), else "expected a number".
+double number(const Context& context, const toml::node& node, const std::string& key);
+/// The node as an integer within [min, max].
+long long integer(const Context& context, const toml::node& node, const std::string& key, long long min, long long max);
+/// The node as a string.
+std::string text(const Context& context, const toml::node& node, const std::string& key);
+
+/// A number (a fixed value) or an inline table holding one distribution:
+/// { normal = { mean, sd }, min?, max? }, { uniform = { min, max } },
+/// { lognormal = { mu, sigma }, min?, max? }, { loguniform = { min, max } },
+/// { categorical = { name = weight, ... } }, { fixed = value }.
+Distribution distribution(const Context& context, const toml::node& node, const std::string& key);
+
+/// A fixed value as a distribution.
+Distribution fixed_distribution(double value);
+/// A categorical distribution.
+Distribution categorical_distribution(std::vector<std::string> names, std::vector<double> weights);
+/// The smallest interval holding every value the distribution can take (±inf when unbounded).
+std::pair<double, double> distribution_support(const Distribution& distribution);
+
+/// Rejects keys of `table` not in `allowed` ("unknown key ... (allowed: ...)").
+void check_keys(const Context& context, const toml::table& table, const std::string& prefix,
+                std::initializer_list<std::string_view> allowed);
+
+}  // namespace isbs::campaign_toml

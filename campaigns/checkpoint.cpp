@@ -1,0 +1,88 @@
+#include "checkpoint.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <stdexcept>
+
+#include "input_error.h"
+
+namespace isbs {
+namespace {
+
+constexpr char kMagic[8] = {'I', 'S', 'B', 'S', 'C', 'K', 'P', '1'};
+
+void put_u64(unsigned char* at, std::uint64_t value) {
+    for (int i = 0; i < 8; ++i) at[i] = static_cast<unsigned char>(value >> (8 * i));
+}
+
+
+void write_all(int fd, const void* data, std::size_t bytes, off_t offset, const std::string& path) {
+    const auto* at = static_cast<const char*>(data);
+    while (bytes > 0) {
+        const ssize_t written = ::pwrite(fd, at, bytes, offset);
+        if (written <= 0) throw std::runtime_error("cannot write the checkpoint " + path + ": " + std::strerror(errno));
+        at += written;
+        bytes -= static_cast<std::size_t>(written);
+        offset += written;
+    }
+}
+
+void read_all(int fd, void* data, std::size_t bytes, off_t offset) {
+    auto* at = static_cast<char*>(data);
+    while (bytes > 0) {
+        const ssize_t got = ::pread(fd, at, bytes, offset);
+        if (got <= 0) {  // past the end: a slot never written
+            std::memset(at, 0, bytes);
+            return;
+        }
+        at += got;
+        bytes -= static_cast<std::size_t>(got);
+        offset += got;
+    }
+}
+
+}  // namespace
+
+Checkpoint::Checkpoint(std::string path, const std::string& campaign_hash, std::size_t record_length,
+                       std::size_t slots, bool resume)
+    : path_(std::move(path)), record_length_(record_length), slots_(slots) {
+    unsigned char header[kHeaderBytes] = {};
+    std::memcpy(header, kMagic, sizeof kMagic);
+    std::memcpy(header + 8, campaign_hash.data(), std::min<std::size_t>(campaign_hash.size(), 16));
+    put_u64(header + 24, record_length);
+    put_u64(header + 32, slots);
+
+    if (resume) {
+        fd_ = ::open(path_.c_str(), O_RDWR);
+        if (fd_ < 0) throw InputError({path_, 0, "--resume"}, "no checkpoint to resume from");
+        unsigned char existing[kHeaderBytes] = {};
+        read_all(fd_, existing, kHeaderBytes, 0);
+        if (std::memcmp(existing, header, kHeaderBytes) != 0)
+            throw InputError({path_, 0, "--resume"},
+                             "the checkpoint belongs to another campaign (file, seed or settings changed)");
+    } else {
+        fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0644);
+        if (fd_ < 0) throw std::runtime_error("cannot create the checkpoint " + path_ + ": " + std::strerror(errno));
+        write_all(fd_, header, kHeaderBytes, 0, path_);
+    }
+}
+
+Checkpoint::~Checkpoint() {
+    if (fd_ >= 0) ::close(fd_);
+}
+
+void Checkpoint::write(std::size_t first_slot, std::span<const double> records) {
+    const auto offset = static_cast<off_t>(kHeaderBytes + first_slot * record_length_ * sizeof(double));
+    write_all(fd_, records.data(), records.size_bytes(), offset, path_);
+}
+
+void Checkpoint::read(std::size_t slot, std::span<double> record) const { read_many(slot, 1, record); }
+
+void Checkpoint::read_many(std::size_t first_slot, std::size_t count, std::span<double> records) const {
+    const auto offset = static_cast<off_t>(kHeaderBytes + first_slot * record_length_ * sizeof(double));
+    read_all(fd_, records.data(), count * record_length_ * sizeof(double), offset);
+}
+
+}  // namespace isbs

@@ -1,0 +1,47 @@
+#pragma once
+// The checkpoint of a campaign: a binary file of fixed-length record slots, one per
+// (stratum, run, configuration), written in place as runs finish (any order, any
+// thread) and read back in index order. A slot that was never finished carries no
+// marker, so an interrupted campaign loses only the runs that were in flight.
+//
+// Layout: a 64-byte header (magic "ISBSCKP1", the campaign hash as 16 hex digits,
+// record length and slot count as little-endian uint64, zero padding), then the
+// slots, each `record_length` native doubles.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace isbs {
+
+class Checkpoint {
+public:
+    /// Creates (resume = false: truncating any old one) or reopens (resume = true:
+    /// the file must exist and match the campaign) the checkpoint at `path`.
+    Checkpoint(std::string path, const std::string& campaign_hash, std::size_t record_length, std::size_t slots,
+               bool resume);
+    ~Checkpoint();
+    Checkpoint(const Checkpoint&) = delete;
+    Checkpoint& operator=(const Checkpoint&) = delete;
+
+    std::size_t record_length() const { return record_length_; }
+    std::size_t slots() const { return slots_; }
+
+    /// Writes consecutive slots from `first_slot` on; safe from several threads.
+    void write(std::size_t first_slot, std::span<const double> records);
+    /// Reads one slot (zeros where nothing was written).
+    void read(std::size_t slot, std::span<double> record) const;
+    /// Reads `count` consecutive slots from `first_slot` on.
+    void read_many(std::size_t first_slot, std::size_t count, std::span<double> records) const;
+
+    const std::string& path() const { return path_; }
+
+private:
+    static constexpr std::size_t kHeaderBytes = 64;
+    std::string path_;
+    std::size_t record_length_, slots_;
+    int fd_ = -1;
+};
+
+}  // namespace isbs

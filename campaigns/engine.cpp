@@ -1,0 +1,164 @@
+#include "engine.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <mutex>
+
+#include "run.h"
+#include "sampler.h"
+
+namespace isbs {
+namespace {
+
+/// What every worker shares: the controller design and integrator settings.
+struct CampaignContext {
+    const Campaign& campaign;
+    std::vector<Stratum> strata;
+    ControllerDesign design;
+    IntegratorSettings settings;
+    RunSampler sampler;
+    RecordCodec codec;
+
+    explicit CampaignContext(const Campaign& c)
+        : campaign(c),
+          strata(campaign_strata(c)),
+          design(design_controller(c.scenario.parameters)),
+          settings(integrator_settings(c.scenario.parameters)),
+          sampler(c),
+          codec(c.inputs.size(), c.faults.size()) {}
+};
+
+/// One thread's reusable storage.
+struct Worker {
+    LandingWorkspace workspace;
+    SampledRun sampled;
+    RunRecord record;
+    std::vector<double> slots;
+};
+
+/// Simulates (stratum, run) in configuration c into `record`.
+void simulate_into(const CampaignContext& context, Worker& worker, int stratum, long run, int configuration,
+                   TickObserver* observer) {
+    worker.sampled.spec.configuration = context.campaign.configurations[static_cast<std::size_t>(configuration)];
+    const RunOutcome outcome =
+        simulate_run(worker.sampled.spec, context.design, context.settings, worker.workspace, observer);
+    RunRecord& r = worker.record;
+    r.run = run;
+    r.stratum = stratum;
+    r.configuration = configuration;
+    r.weight = worker.sampled.weight;
+    r.inputs = worker.sampled.inputs;
+    r.faults = worker.sampled.faults;
+    r.landing = outcome.landing;
+    r.monitor_trip_time_s = outcome.monitor_trip_time_s;
+}
+
+}  // namespace
+
+std::size_t record_slot(const Campaign& campaign, int stratum, long run, int configuration) {
+    const auto configurations = campaign.configurations.size();
+    return (static_cast<std::size_t>(stratum) * static_cast<std::size_t>(campaign.runs) +
+            static_cast<std::size_t>(run)) * configurations + static_cast<std::size_t>(configuration);
+}
+
+bool is_overrun(const Campaign& campaign, const RunRecord& record) {
+    return !record.landing.stopped || record.landing.stop_distance_m > campaign.runway_length_m;
+}
+
+EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options) {
+    const CampaignContext context(campaign);
+    const auto strata_count = static_cast<long>(context.strata.size());
+    const auto configurations = static_cast<int>(campaign.configurations.size());
+    const std::size_t length = context.codec.length();
+    const long block = options.block_runs > 0 ? options.block_runs : std::max(64L, (campaign.runs + 9) / 10);
+    const long items_total = strata_count * campaign.runs;
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+
+    // Which items a previous (interrupted) attempt already finished.
+    std::vector<char> finished(static_cast<std::size_t>(items_total), 0);
+    std::atomic<long> items_done{0}, overruns{0};
+    {
+        RunRecord scratch;
+        std::vector<double> slot(length);
+        for (long item = 0; item < items_total; ++item) {
+            bool all = true;
+            for (int c = 0; c < configurations && all; ++c) {
+                checkpoint.read(static_cast<std::size_t>(item) * static_cast<std::size_t>(configurations) +
+                                    static_cast<std::size_t>(c),
+                                slot);
+                all = context.codec.decode(slot, scratch);
+                if (all && is_overrun(campaign, scratch)) ++overruns;
+            }
+            finished[static_cast<std::size_t>(item)] = all ? 1 : 0;
+            if (all) ++items_done;
+        }
+    }
+
+    EngineResult result;
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    for (long first = 0; first < campaign.runs; first += block) {
+        const long last = std::min(first + block, campaign.runs);
+        const long block_items = strata_count * (last - first);
+        std::atomic<long> next{0};
+#pragma omp parallel num_threads(options.threads)
+        {
+            Worker worker;
+            worker.slots.resize(length * static_cast<std::size_t>(configurations));
+            for (;;) {
+                if (options.interrupt && options.interrupt->load()) break;
+                const long i = next.fetch_add(1);
+                if (i >= block_items) break;
+                const auto stratum = static_cast<int>(i / (last - first));
+                const long run = first + i % (last - first);
+                const long item = stratum * campaign.runs + run;
+                if (finished[static_cast<std::size_t>(item)]) continue;
+                try {
+                    context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, worker.sampled);
+                    long item_overruns = 0;
+                    for (int c = 0; c < configurations; ++c) {
+                        simulate_into(context, worker, stratum, run, c, nullptr);
+                        item_overruns += is_overrun(campaign, worker.record) ? 1 : 0;
+                        context.codec.encode(worker.record,
+                                             std::span(worker.slots).subspan(static_cast<std::size_t>(c) * length, length));
+                    }
+                    checkpoint.write(record_slot(campaign, stratum, run, 0), worker.slots);
+                    finished[static_cast<std::size_t>(item)] = 1;
+                    overruns += item_overruns;
+                    const long done = ++items_done;
+                    if (options.progress) options.progress({done, items_total, overruns.load(), elapsed()});
+                } catch (...) {
+                    const std::lock_guard lock(failure_mutex);
+                    if (!failure) failure = std::current_exception();
+                    break;
+                }
+            }
+        }
+        if (failure) std::rethrow_exception(failure);
+        if (options.interrupt && options.interrupt->load()) {
+            result.interrupted = true;
+            break;
+        }
+        result.runs_done = last;
+        if (last < campaign.runs && options.stop_after_block && options.stop_after_block(last)) {
+            result.stopped_early = true;
+            break;
+        }
+    }
+    result.wall_time_s = elapsed();
+    return result;
+}
+
+RunRecord replay_run(const Campaign& campaign, int stratum, long run, int configuration, TickObserver* observer) {
+    const CampaignContext context(campaign);
+    Worker worker;
+    context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, worker.sampled);
+    simulate_into(context, worker, stratum, run, configuration, observer);
+    return worker.record;
+}
+
+}  // namespace isbs

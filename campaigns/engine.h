@@ -1,0 +1,59 @@
+#pragma once
+// The Monte Carlo engine: runs every (stratum, run) of a campaign in every
+// configuration on OpenMP threads (dynamic, item by item), writes each finished
+// run to the checkpoint at once, and proceeds in blocks of runs so that stopping
+// rules and interruptions act between blocks. Results never depend on the thread
+// count: each run is a pure function of its index, stored at its own slot.
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "campaign.h"
+#include "checkpoint.h"
+#include "run_record.h"
+#include "strata.h"
+#include "tick_observer.h"
+
+namespace isbs {
+
+struct EngineProgress {
+    long items_done;       ///< (stratum, run) items finished, all configurations
+    long items_total;
+    long overruns;         ///< overrun events so far (all configurations)
+    double elapsed_s;
+};
+
+struct EngineOptions {
+    int threads = 1;
+    /// Set (by a signal handler) to stop: runs in flight finish, nothing new starts.
+    const std::atomic<bool>* interrupt = nullptr;
+    /// Called after each finished item, from any worker thread (must be thread-safe).
+    std::function<void(const EngineProgress&)> progress;
+    /// Called after each block with the runs per stratum done so far; true stops the campaign there.
+    std::function<bool(long runs_done)> stop_after_block;
+    long block_runs = 0;   ///< runs per block; 0: about a tenth of the campaign, at least 64
+};
+
+struct EngineResult {
+    long runs_done = 0;    ///< per stratum (and configuration): the outputs cover runs [0, runs_done)
+    bool interrupted = false;
+    bool stopped_early = false;
+    double wall_time_s = 0;
+};
+
+/// The slot of (stratum, run, configuration) in the checkpoint.
+std::size_t record_slot(const Campaign& campaign, int stratum, long run, int configuration);
+
+/// True when the record counts as an overrun: it did not stop (overrun, t_max or a
+/// numerical failure, all read conservatively) or stopped past the runway's end.
+bool is_overrun(const Campaign& campaign, const RunRecord& record);
+
+/// Runs the campaign's missing runs into `checkpoint` (created or resumed by the caller).
+EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options);
+
+/// Re-runs one (stratum, run) in one configuration: the record a campaign stores for it.
+RunRecord replay_run(const Campaign& campaign, int stratum, long run, int configuration,
+                     TickObserver* observer = nullptr);
+
+}  // namespace isbs

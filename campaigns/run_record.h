@@ -1,0 +1,61 @@
+#pragma once
+// What a campaign keeps of one run in one configuration, and its fixed-length
+// numeric encoding (the checkpoint's slot). Null values are encoded as NaN.
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "fault_spec.h"
+#include "landing_result.h"
+
+namespace isbs {
+
+/// One campaign fault as drawn for one run.
+struct FaultDraw {
+    bool present = false;
+    double onset_s = 0.0;
+    std::array<double, kMaxSeverities> severity{};
+    int mode = -1;            ///< sensor faults: index into the catalogue's modes
+    double mode_value = 0.0;
+};
+
+struct RunRecord {
+    long run = 0;             ///< index within the stratum
+    int stratum = 0;
+    int configuration = 0;    ///< index into Campaign::configurations
+    double weight = 1.0;      ///< importance-sampling likelihood ratio; 1 otherwise
+    std::vector<double> inputs;        ///< per campaign input (runway: category index)
+    std::vector<FaultDraw> faults;     ///< per campaign fault
+    LandingResult landing;
+    std::optional<double> monitor_trip_time_s;
+};
+
+/// A per-run result field: its column name and how to read and write it as a double.
+struct ResultField {
+    std::string_view name;
+    double (*get)(const RunRecord&);
+    void (*set)(RunRecord&, double);
+};
+
+/// The result columns of runs.csv and of the checkpoint, in order.
+std::span<const ResultField> result_fields();
+
+/// Fixed-length encoding of records with `inputs` inputs and `faults` faults.
+class RecordCodec {
+public:
+    RecordCodec(std::size_t inputs, std::size_t faults);
+
+    std::size_t length() const { return length_; }  ///< doubles per record, marker included
+    void encode(const RunRecord& record, std::span<double> slot) const;
+    /// False if the slot holds no finished record (no marker).
+    bool decode(std::span<const double> slot, RunRecord& record) const;
+
+private:
+    static constexpr std::size_t kPerFault = 6;
+    std::size_t inputs_, faults_, length_;
+};
+
+}  // namespace isbs

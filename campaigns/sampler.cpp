@@ -1,0 +1,96 @@
+#include "sampler.h"
+
+#include <algorithm>
+
+#include "parameter_table.h"
+#include "random_stream.h"
+
+namespace isbs {
+namespace {
+
+/// The first uniform of a stream for run k.
+double draw(unsigned long long seed, std::uint64_t stream, long run) {
+    return RandomStream(seed, stream, static_cast<std::uint64_t>(run)).uniform();
+}
+
+}  // namespace
+
+RunSampler::RunSampler(const Campaign& campaign) : campaign_(campaign) {
+    for (const CampaignInput& input : campaign.inputs) input_streams_.push_back(stream_id("input:" + input.key));
+    for (const CampaignFault& fault : campaign.faults) {
+        const std::string prefix = "fault:" + fault.name + ":";
+        FaultStreams streams{stream_id(prefix + "present"), stream_id(prefix + "onset"), stream_id(prefix + "mode"), {}};
+        for (const FaultParameterDraw& parameter : fault.parameters)
+            streams.parameters.push_back(stream_id(prefix + parameter.key));
+        fault_streams_.push_back(std::move(streams));
+        const double p = fault.probability;
+        sampling_probability_.push_back(campaign.mode == CampaignMode::importance
+                                            ? std::max(p, std::min(campaign.bias * p, campaign.importance_cap))
+                                            : p);
+    }
+}
+
+void RunSampler::sample(const Stratum& stratum, long run, SampledRun& out) const {
+    const auto seed = campaign_.seed;
+    out.weight = 1.0;
+    out.spec.plant = campaign_.scenario.parameters;
+    out.spec.runway.clear();
+    out.spec.faults.clear();
+
+    // Uncertain inputs: the plant only (the controller keeps the scenario's values).
+    out.inputs.resize(campaign_.inputs.size());
+    for (std::size_t i = 0; i < campaign_.inputs.size(); ++i) {
+        const CampaignInput& input = campaign_.inputs[i];
+        const double u = draw(seed, input_streams_[i], run);
+        if (input.is_runway()) {
+            const std::size_t category = sample_category(input.distribution, u);
+            out.inputs[i] = static_cast<double>(category);
+            out.spec.runway = input.distribution.names[category];
+        } else {
+            out.inputs[i] = isbs::sample(input.distribution, u);
+            find_parameter(input.key)->field(out.spec.plant) = out.inputs[i];
+        }
+    }
+
+    // Faults: present by probability (or forced by the stratum); onsets and severities always drawn.
+    out.faults.resize(campaign_.faults.size());
+    for (std::size_t f = 0; f < campaign_.faults.size(); ++f) {
+        const CampaignFault& fault = campaign_.faults[f];
+        const FaultStreams& streams = fault_streams_[f];
+        FaultDraw& d = out.faults[f];
+        if (stratum.sampled_faults) {
+            const double q = sampling_probability_[f];
+            d.present = draw(seed, streams.present, run) < q;
+            const double p = fault.probability;
+            if (campaign_.mode == CampaignMode::importance) out.weight *= d.present ? p / q : (1.0 - p) / (1.0 - q);
+        } else {
+            d.present = std::find(stratum.forced.begin(), stratum.forced.end(), static_cast<int>(f)) != stratum.forced.end();
+        }
+        d.onset_s = isbs::sample(fault.onset_s, draw(seed, streams.onset, run));
+        FaultSpec spec = default_fault(fault.kind);
+        spec.onset_s = d.onset_s;
+        std::size_t severity = 0;
+        for (std::size_t k = 0; k < fault.parameters.size(); ++k) {
+            const double value = isbs::sample(fault.parameters[k].distribution, draw(seed, streams.parameters[k], run));
+            if (fault.parameters[k].key == "value") {
+                spec.mode_value = value;
+            } else {
+                spec.severity[severity++] = value;
+            }
+        }
+        if (!fault.mode.names.empty()) {
+            const std::string& mode = fault.mode.names[sample_category(fault.mode, draw(seed, streams.mode, run))];
+            set_fault_parameter(spec, "mode", mode, {});
+            const SensorModeInfo& info = fault_info(fault.kind).modes[static_cast<std::size_t>(spec.mode)];
+            if (info.value_unit.empty()) spec.mode_value = 0.0;  // stuck, dropout: no value
+        }
+        d.severity = spec.severity;
+        d.mode = spec.mode;
+        d.mode_value = spec.mode_value;
+        if (!d.present) continue;
+        spec.text = fault.name;
+        out.spec.faults.push_back(std::move(spec));
+    }
+}
+
+}  // namespace isbs

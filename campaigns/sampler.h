@@ -1,0 +1,47 @@
+#pragma once
+// Run k's random inputs as a pure function of (campaign seed, k, stream): each
+// uncertain input and each fault's presence, onset, severities and sensor mode has
+// its own counter-based stream (random_stream.h), so that adding an input or a
+// fault leaves every other draw of run k unchanged. A stratum forces its faults
+// present and the others absent; onsets and severities are still drawn.
+
+#include <vector>
+
+#include "campaign.h"
+#include "run.h"
+#include "run_record.h"
+#include "strata.h"
+
+namespace isbs {
+
+/// Stream names: "input:<key>", "fault:<name>:present", "fault:<name>:onset",
+/// "fault:<name>:<parameter>", "fault:<name>:mode".
+struct SampledRun {
+    double weight = 1.0;                ///< likelihood ratio Π p/q (importance), else 1
+    std::vector<double> inputs;         ///< per campaign input (runway: category index)
+    std::vector<FaultDraw> faults;      ///< per campaign fault
+    RunSpec spec;                       ///< the plant, runway and present faults (configuration unset)
+};
+
+class RunSampler {
+public:
+    explicit RunSampler(const Campaign& campaign);
+
+    /// Draws run `run` of `stratum` into `out` (reusing its storage).
+    void sample(const Stratum& stratum, long run, SampledRun& out) const;
+
+    /// The probability a fault is drawn with in this campaign's mode (q_i; p_i outside importance mode).
+    double sampling_probability(std::size_t fault) const { return sampling_probability_[fault]; }
+
+private:
+    const Campaign& campaign_;
+    std::vector<std::uint64_t> input_streams_;
+    struct FaultStreams {
+        std::uint64_t present, onset, mode;
+        std::vector<std::uint64_t> parameters;
+    };
+    std::vector<FaultStreams> fault_streams_;
+    std::vector<double> sampling_probability_;
+};
+
+}  // namespace isbs

@@ -1,0 +1,10 @@
+# isbs::reports — statistics, intervals, and the writers of a campaign's outputs.
+add_library(isbs_reports
+  campaign_statistics.cpp
+  intervals.cpp
+  quantiles.cpp
+  runs_csv.cpp
+  summary_json.cpp)
+add_library(isbs::reports ALIAS isbs_reports)
+target_include_directories(isbs_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(isbs_reports PUBLIC isbs::campaigns nlohmann_json::nlohmann_json isbs_compile_options)

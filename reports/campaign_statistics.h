@@ -1,0 +1,97 @@
+#pragma once
+// The statistics of a finished campaign, per configuration (FAULTS.md §5,
+// STATISTICS.md): stop-distance and brake-pressure distributions, overrun,
+// performance-risk and failure-risk probabilities with valid intervals, the per-fault
+// breakdown, the strata, paired comparisons between configurations, and the
+// criteria. Everything is reduced in run-index order, so it never depends on the
+// thread count.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "campaign.h"
+#include "checkpoint.h"
+#include "intervals.h"
+#include "strata.h"
+
+namespace isbs {
+
+struct DistributionSummary {
+    long n = 0;
+    double mean = 0, sd = 0, p50 = 0, p90 = 0, p95 = 0, p99 = 0, p999 = 0, max = 0, min = 0;
+};
+
+struct ProbabilityEstimate {
+    double probability = 0;   ///< point estimate per landing
+    double ci_low = 0, ci_high = 1;
+    double confidence = 0.95;
+    long events = 0;          ///< overruns counted (unweighted)
+    long trials = 0;
+    std::string method;       ///< how the interval was made
+    std::optional<double> weighted_estimate;       ///< importance sampling: Σ L 1[event] / n
+    std::optional<double> effective_sample_size;
+};
+
+struct FaultBreakdown {
+    std::string fault;
+    long runs_with = 0;       ///< runs in which it was present
+    long overruns = 0;
+    ProbabilityEstimate conditional;  ///< P(overrun | present), Clopper–Pearson on those runs
+};
+
+struct StratumSummary {
+    std::string label;
+    double weight = 0;
+    long runs = 0;
+    long overruns = 0;
+    ProbabilityEstimate conditional;  ///< P(overrun | this combination)
+};
+
+struct ConfigurationStatistics {
+    Configuration configuration;
+    long runs = 0, stopped = 0, not_stopped = 0, overrun_terminated = 0, numerical_failures = 0;
+    std::vector<long> numerical_failure_runs;   ///< run indices (first 100)
+    DistributionSummary stop_distance_m;
+    DistributionSummary brake_pressure_median_pa;
+    DistributionSummary no_fault_stop_distance_m;
+    DistributionSummary no_fault_brake_pressure_median_pa;
+    ProbabilityEstimate overrun;                ///< P(overrun)
+    ProbabilityEstimate performance_overrun;    ///< P(overrun, no fault)
+    ProbabilityEstimate failure_overrun;        ///< P(overrun, at least one fault)
+    std::vector<FaultBreakdown> faults;
+    std::vector<StratumSummary> strata;         ///< stratified mode
+};
+
+struct PairedComparison {
+    Configuration a, b;
+    MeanInterval stop_distance_difference_m;    ///< a − b
+    long only_a_overruns = 0, only_b_overruns = 0;
+    double mcnemar_p = 1;
+};
+
+struct CriterionResult {
+    const Criterion* criterion;
+    Configuration configuration;
+    double value;             ///< the metric (per landing or per flight hour)
+    std::optional<double> bound;  ///< the interval bound compared with the limit (probabilities)
+    bool holds;
+};
+
+struct CampaignStatistics {
+    long runs_done = 0;
+    double residual_mass = 0;
+    std::vector<ConfigurationStatistics> configurations;
+    std::vector<PairedComparison> comparisons;
+    std::vector<CriterionResult> criteria;
+    bool all_criteria_hold = true;
+};
+
+/// Computes everything from the checkpoint's runs [0, runs_done).
+CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
+
+/// The overrun probability's interval half-width so far (for the stopping rule):
+/// the widest over the configurations.
+double overrun_half_width(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
+
+}  // namespace isbs

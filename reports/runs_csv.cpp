@@ -1,0 +1,77 @@
+#include "runs_csv.h"
+
+#include <cmath>
+
+#include "atomic_file.h"
+#include "configurations.h"
+#include "record_reader.h"
+#include "strata.h"
+
+namespace isbs {
+namespace {
+
+std::string cell(double value) { return std::isnan(value) ? std::string() : format_number(value); }
+
+void write_row(std::ostream& out, const std::vector<std::string>& cells) {
+    for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
+    out << '\n';
+}
+
+}  // namespace
+
+std::vector<std::string> run_columns(const Campaign& campaign) {
+    std::vector<std::string> columns = {"run", "stratum", "configuration", "weight"};
+    for (const CampaignInput& input : campaign.inputs) columns.push_back(input.key);
+    for (const CampaignFault& fault : campaign.faults) {
+        columns.push_back(fault.name);
+        columns.push_back(fault.name + ".onset_s");
+        for (const FaultParameterDraw& parameter : fault.parameters) {
+            if (parameter.key == "value") columns.push_back(fault.name + ".mode");
+            columns.push_back(fault.name + "." + parameter.key);
+        }
+    }
+    for (const ResultField& field : result_fields()) columns.emplace_back(field.name);
+    return columns;
+}
+
+std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<Stratum>& strata, const RunRecord& r) {
+    std::vector<std::string> cells = {
+        std::to_string(r.run), strata[static_cast<std::size_t>(r.stratum)].label,
+        std::string(configuration_info(campaign.configurations[static_cast<std::size_t>(r.configuration)]).id),
+        format_number(r.weight)};
+    for (std::size_t i = 0; i < campaign.inputs.size(); ++i) {
+        const CampaignInput& input = campaign.inputs[i];
+        cells.push_back(input.is_runway() ? input.distribution.names[static_cast<std::size_t>(r.inputs[i])]
+                                          : format_number(r.inputs[i]));
+    }
+    for (std::size_t f = 0; f < campaign.faults.size(); ++f) {
+        const FaultDraw& draw = r.faults[f];
+        const CampaignFault& fault = campaign.faults[f];
+        const auto if_present = [&](std::string text) { return draw.present ? text : std::string(); };
+        cells.push_back(draw.present ? "1" : "0");
+        cells.push_back(if_present(format_number(draw.onset_s)));
+        std::size_t severity = 0;
+        for (const FaultParameterDraw& parameter : fault.parameters) {
+            if (parameter.key == "value") {
+                cells.push_back(if_present(
+                    draw.mode >= 0 ? std::string(fault_info(fault.kind).modes[static_cast<std::size_t>(draw.mode)].name)
+                                   : std::string()));
+                cells.push_back(if_present(format_number(draw.mode_value)));
+            } else {
+                cells.push_back(if_present(format_number(draw.severity[severity++])));
+            }
+        }
+    }
+    for (const ResultField& field : result_fields())
+        cells.push_back(field.name == "status" ? std::string(status_name(r.landing.status)) : cell(field.get(r)));
+    return cells;
+}
+
+void write_runs_csv(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
+    const std::vector<Stratum> strata = campaign_strata(campaign);
+    write_row(out, run_columns(campaign));
+    for_each_record(campaign, checkpoint, runs_done,
+                    [&](const RunRecord& r) { write_row(out, run_cells(campaign, strata, r)); });
+}
+
+}  // namespace isbs

@@ -1,0 +1,125 @@
+#include "summary_json.h"
+
+#include "configurations.h"
+
+namespace isbs {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json distribution_json(const DistributionSummary& s) {
+    return Json{{"n", s.n},       {"mean", s.mean}, {"sd", s.sd},   {"p50", s.p50}, {"p90", s.p90},
+                {"p95", s.p95},   {"p99", s.p99},   {"p999", s.p999}, {"max", s.max}, {"min", s.min}};
+}
+
+Json probability_json(const ProbabilityEstimate& e) {
+    Json j{{"probability", e.probability}, {"ci_low", e.ci_low},     {"ci_high", e.ci_high},
+           {"confidence", e.confidence},   {"events", e.events},     {"trials", e.trials},
+           {"method", e.method}};
+    if (e.weighted_estimate) j["weighted_estimate"] = *e.weighted_estimate;
+    if (e.effective_sample_size) j["effective_sample_size"] = *e.effective_sample_size;
+    return j;
+}
+
+std::string id(Configuration c) { return std::string(configuration_info(c).id); }
+
+}  // namespace
+
+Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const Provenance& provenance) {
+    Json j;
+    j["schema"] = "isbs.summary/1";
+    Json configurations = Json::array();
+    for (const Configuration c : campaign.configurations) configurations.push_back(id(c));
+    j["campaign"] = {{"name", campaign.name},
+                     {"file", campaign.file},
+                     {"file_hash", campaign.file_hash},
+                     {"scenario", campaign.scenario.name},
+                     {"seed", campaign.seed},
+                     {"mode", std::string(mode_name(campaign.mode))},
+                     {"runs", campaign.runs},
+                     {"runs_done", s.runs_done},
+                     {"configurations", configurations},
+                     {"runway_length_m", campaign.runway_length_m},
+                     {"flight_hours_per_landing", campaign.flight_hours},
+                     {"confidence", campaign.confidence}};
+    if (campaign.mode == CampaignMode::stratified) {
+        j["campaign"]["max_order"] = campaign.max_order;
+        j["campaign"]["residual_mass"] = s.residual_mass;
+    }
+    if (campaign.mode == CampaignMode::importance) j["campaign"]["bias"] = campaign.bias;
+    j["provenance"] = {{"version", provenance.version},         {"git_commit", provenance.git_commit},
+                       {"compiler", provenance.compiler},       {"host", provenance.host},
+                       {"started_utc", provenance.started_utc}, {"threads", provenance.threads},
+                       {"wall_time_s", provenance.wall_time_s}, {"stopped_early", provenance.stopped_early}};
+
+    Json per_configuration = Json::object();
+    for (const ConfigurationStatistics& c : s.configurations) {
+        Json cj;
+        cj["runs"] = c.runs;
+        cj["stopped"] = c.stopped;
+        cj["not_stopped"] = c.not_stopped;
+        cj["overrun_terminated"] = c.overrun_terminated;
+        cj["numerical_failures"] = c.numerical_failures;
+        cj["numerical_failure_runs"] = c.numerical_failure_runs;
+        cj["stop_distance_m"] = distribution_json(c.stop_distance_m);
+        cj["brake_pressure_median_pa"] = distribution_json(c.brake_pressure_median_pa);
+        cj["no_fault_stop_distance_m"] = distribution_json(c.no_fault_stop_distance_m);
+        cj["overrun"] = probability_json(c.overrun);
+        cj["performance_overrun"] = probability_json(c.performance_overrun);
+        cj["failure_overrun"] = probability_json(c.failure_overrun);
+        Json faults = Json::array();
+        for (const FaultBreakdown& f : c.faults)
+            faults.push_back({{"fault", f.fault},
+                              {"runs_with", f.runs_with},
+                              {"overruns", f.overruns},
+                              {"conditional_overrun", probability_json(f.conditional)}});
+        cj["faults"] = faults;
+        if (!c.strata.empty()) {
+            Json strata = Json::array();
+            for (const StratumSummary& st : c.strata)
+                strata.push_back({{"stratum", st.label},
+                                  {"probability", st.weight},
+                                  {"runs", st.runs},
+                                  {"overruns", st.overruns},
+                                  {"conditional_overrun", probability_json(st.conditional)}});
+            cj["strata"] = strata;
+        }
+        per_configuration[id(c.configuration)] = cj;
+    }
+    j["configurations"] = per_configuration;
+
+    Json comparisons = Json::array();
+    for (const PairedComparison& p : s.comparisons)
+        comparisons.push_back({{"a", id(p.a)},
+                               {"b", id(p.b)},
+                               {"stop_distance_difference_m",
+                                {{"mean", p.stop_distance_difference_m.mean},
+                                 {"ci_low", p.stop_distance_difference_m.low},
+                                 {"ci_high", p.stop_distance_difference_m.high},
+                                 {"pairs", p.stop_distance_difference_m.n}}},
+                               {"only_a_overruns", p.only_a_overruns},
+                               {"only_b_overruns", p.only_b_overruns},
+                               {"mcnemar_exact_p", p.mcnemar_p}});
+    j["comparisons"] = comparisons;
+
+    Json criteria = Json::array();
+    for (const CriterionResult& r : s.criteria) {
+        Json cj{{"name", r.criterion->name},
+                {"metric", r.criterion->metric},
+                {"configuration", id(r.configuration)},
+                {"per", r.criterion->per == CriterionPer::flight_hour ? "flight-hour" : "landing"},
+                {"value", r.value}};
+        if (r.bound) cj["bound"] = *r.bound;
+        if (r.criterion->max) cj["max"] = *r.criterion->max;
+        if (r.criterion->min) cj["min"] = *r.criterion->min;
+        if (!r.criterion->stratum.empty()) cj["stratum"] = r.criterion->stratum;
+        cj["confidence"] = r.criterion->confidence;
+        cj["holds"] = r.holds;
+        criteria.push_back(cj);
+    }
+    j["criteria"] = criteria;
+    j["all_criteria_hold"] = s.all_criteria_hold;
+    return j;
+}
+
+}  // namespace isbs
