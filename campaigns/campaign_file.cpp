@@ -89,8 +89,12 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         const std::string full = std::string("campaign.") + key;
         if (const toml::node* node = t.get(key)) {
             slot = number(context, *node, full);
-            if (!(slot >= min && slot <= max))
-                throw InputError(at(context, *node, full), "value out of range: allowed range " + range_of(min, max, ""));
+            if (!(slot >= min && slot <= max)) {
+                std::ostringstream value;
+                value << slot;
+                throw InputError(at(context, *node, full),
+                                 "value " + value.str() + " out of range: allowed range " + range_of(min, max, ""));
+            }
         }
     };
     required(context, t, "campaign", "runway_length_m");
@@ -191,7 +195,13 @@ void read_inputs(const Context& context, const toml::table& inputs, Campaign& c)
             if (input.distribution.kind != DistributionKind::categorical)
                 throw InputError(at(context, node, full),
                                  "the runway is drawn from a categorical distribution over " + runway_condition_list());
-            for (const auto& name : input.distribution.names) require_runway_condition(name, full);
+            for (const auto& name : input.distribution.names) {
+                try {
+                    require_runway_condition(name, full);
+                } catch (const InputError& error) {
+                    throw InputError(at(context, node, full), error.message());
+                }
+            }
         } else {
             const ParameterInfo& info = require_parameter(k, at(context, node, full));
             if (input.distribution.kind == DistributionKind::categorical)

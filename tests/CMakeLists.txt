@@ -8,6 +8,8 @@ target_link_libraries(isbs_test_main PUBLIC Catch2::Catch2)
 add_executable(isbs_tests
   cli_runner.cpp
   test_analytic.cpp
+  test_campaign_errors.cpp
+  test_campaigns.cpp
   test_cli_errors.cpp
   test_cli_commands.cpp
   test_controller.cpp
