@@ -220,3 +220,18 @@ TEST_CASE("cli: run exits 1 when a criterion fails and names it", "[campaigns][c
     CHECK_THAT(failing.out, Catch::Contains("FAIL impossible"));
     CHECK_THAT(isbs::test::read_text(dir + "/strict/summary.json"), Catch::Contains("\"holds\": false"));
 }
+
+TEST_CASE("cli: a target half-width stops the campaign at the first block that reaches it", "[campaigns][stopping]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    std::string text = isbs::test::read_text(test_campaign("determinism.toml"));
+    text.replace(text.find("runs = 48"), 9, "runs = 640\ntarget_half_width = 0.2");
+    std::ofstream(dir + "/stopping.toml") << text;
+    const auto run = run_isbs("run stopping.toml --out out", dir);
+    REQUIRE(run.exit_code == 0);
+    const std::string summary = isbs::test::read_text(dir + "/out/summary.json");
+    CHECK_THAT(summary, Catch::Contains("\"runs\": 640") && Catch::Contains("\"runs_done\": 64,"));
+    CHECK_THAT(summary, Catch::Contains("\"stopped_early\": true"));
+    // Two configurations × 64 runs, and the header.
+    const std::string csv = isbs::test::read_text(dir + "/out/runs.csv");
+    CHECK(std::count(csv.begin(), csv.end(), '\n') == 129);
+}
