@@ -4,14 +4,16 @@
 
 #include <cmath>
 
+#include "elementary.h"
 #include "parameters.h"
 
 namespace isbs {
 
-/// μ(s) = D sin(C atan(B s − E (B s − atan(B s)))).
+/// μ(s) = D sin(C atan(B s − E (B s − atan(B s)))), with the portable atan and sin
+/// of elementary.h (same bits on every machine, and faster than the C library's).
 inline double magic_formula(const TyreRunway& c, double slip) {
     const double bs = c.B * slip;
-    return c.D * std::sin(c.C * std::atan(bs - c.E * (bs - std::atan(bs))));
+    return c.D * elementary::sin(c.C * elementary::atan(bs - c.E * (bs - elementary::atan(bs))));
 }
 
 /// Aerodynamic dynamic pressure q = ½ ρ v² [Pa].

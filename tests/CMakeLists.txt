@@ -38,3 +38,7 @@ catch_discover_tests(isbs_tests)
 add_executable(isbs_allocation_tests test_no_allocation.cpp)
 target_link_libraries(isbs_allocation_tests PRIVATE isbs_test_main isbs::core isbs_compile_options)
 catch_discover_tests(isbs_allocation_tests)
+
+# The smoke campaign: fails the build when one of its criteria breaks (exit code 1).
+add_test(NAME smoke-campaign
+         COMMAND isbs run ${PROJECT_SOURCE_DIR}/campaigns/smoke.toml --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --threads 2)
