@@ -14,6 +14,7 @@ add_executable(isbs_tests
   test_cli_commands.cpp
   test_controller.cpp
   test_distributions.cpp
+  test_elementary.cpp
   test_energy_balance.cpp
   test_fault_specs.cpp
   test_faults.cpp
