@@ -131,8 +131,9 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
             throw InputError(at(context, *node, "campaign.max_order"), "only for mode = \"stratified\"");
         c.max_order = static_cast<int>(integer(context, *node, "campaign.max_order", 0, 4));
     }
-    if (const toml::node* node = t.get("bias"); node && c.mode != CampaignMode::importance)
-        throw InputError(at(context, *node, "campaign.bias"), "only for mode = \"importance\"");
+    for (const char* key : {"bias", "importance_cap"})
+        if (const toml::node* node = t.get(key); node && c.mode != CampaignMode::importance)
+            throw InputError(at(context, *node, std::string("campaign.") + key), "only for mode = \"importance\"");
 
     c.configurations = {Configuration::isbs};
     if (const toml::node* node = t.get("configurations")) {
@@ -350,6 +351,17 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
         throw InputError({context.file, criterion.line, prefix + ".max"}, "a criterion needs max, min or both");
     if (criterion.max && criterion.min && *criterion.min > *criterion.max)
         throw InputError(at(context, *t.get("min"), prefix + ".min"), "min is above max");
+    if (probability)
+        for (const char* bound : {"max", "min"})
+            if (const toml::node* node = t.get(bound)) {
+                const double limit = number(context, *node, prefix + "." + bound);
+                if (!(limit >= 0 && limit <= 1))
+                    throw InputError(at(context, *node, prefix + "." + bound), "a probability limit must lie in [0, 1]");
+            }
+    for (const Criterion& earlier : c.criteria)
+        if (earlier.name == criterion.name)
+            throw InputError(at(context, *t.get("name"), prefix + ".name"),
+                             "a criterion of this name is already declared on line " + std::to_string(earlier.line));
     criterion.confidence = c.confidence;
     if (const toml::node* node = t.get("confidence")) {
         criterion.confidence = number(context, *node, prefix + ".confidence");
