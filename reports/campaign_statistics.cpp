@@ -7,53 +7,15 @@
 
 #include "engine.h"
 #include "quantiles.h"
-#include "record_reader.h"
+#include "campaign_rows.h"
 
 namespace isbs {
 namespace {
 
-/// What the statistics need of one record.
-struct Row {
-    int stratum;
-    long run;
-    double weight;            ///< importance likelihood ratio (1 otherwise)
-    double stop_distance_m;
-    double brake_pressure_median_pa;  ///< NaN when anti-skid never ran
-    bool overrun;
-    std::uint64_t fault_mask; ///< bit i: campaign fault i present
-    LandingStatus status;
-};
-
-using Rows = std::vector<Row>;
-
-/// Reads the rows of every configuration, in index order.
-std::vector<Rows> read_rows(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
-    std::vector<Rows> rows(campaign.configurations.size());
-    for_each_record(campaign, checkpoint, runs_done, [&](const RunRecord& r) {
-        std::uint64_t mask = 0;
-        for (std::size_t i = 0; i < r.faults.size(); ++i)
-            if (r.faults[i].present) mask |= std::uint64_t{1} << i;
-        rows[static_cast<std::size_t>(r.configuration)].push_back(
-            {r.stratum, r.run, r.weight, r.landing.stop_distance_m,
-             r.landing.brake_pressure_median_pa.value_or(std::nan("")), is_overrun(campaign, r), mask, r.landing.status});
-    });
-    return rows;
-}
-
-/// Statistical weight of each row: w_s / n_s (stratified), L / n (importance), 1 / n.
-std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
-                                long runs_done) {
-    std::vector<double> weights;
-    weights.reserve(rows.size());
-    for (const Row& row : rows) {
-        const double n = static_cast<double>(runs_done);
-        if (campaign.mode == CampaignMode::stratified)
-            weights.push_back(strata[static_cast<std::size_t>(row.stratum)].weight / n);
-        else
-            weights.push_back(row.weight / n);
-    }
-    return weights;
-}
+bool is_overrun_row(const Row& row) { return row.overrun; }
+bool any_row(const Row&) { return true; }
+bool no_fault_row(const Row& row) { return row.fault_mask == 0; }
+bool faulty_row(const Row& row) { return row.fault_mask != 0; }
 
 DistributionSummary summarise(std::vector<std::pair<double, double>> value_weight, bool equal_weights) {
     DistributionSummary s;
@@ -90,81 +52,6 @@ DistributionSummary summarise(std::vector<std::pair<double, double>> value_weigh
     return s;
 }
 
-/// P(event ∧ selection) with its interval. `select` picks the rows (and strata) that count.
-ProbabilityEstimate probability_of(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
-                                   long runs_done, double confidence, double residual,
-                                   const std::function<bool(const Row&)>& select, bool add_residual) {
-    ProbabilityEstimate e;
-    e.confidence = confidence;
-    long events = 0;
-    for (const Row& row : rows) events += row.overrun && select(row) ? 1 : 0;
-    e.events = events;
-    e.trials = static_cast<long>(rows.size());
-
-    if (campaign.mode == CampaignMode::monte_carlo) {
-        const Interval ci = clopper_pearson(events, e.trials, confidence);
-        e.probability = e.trials > 0 ? static_cast<double>(events) / static_cast<double>(e.trials) : 0.0;
-        e.ci_low = ci.low;
-        e.ci_high = ci.high;
-        e.method = "Clopper-Pearson";
-        return e;
-    }
-
-    // Stratified, or importance sampling grouped by fault combination: Σ w_s k_s / n_s
-    // with Bonferroni-combined Clopper–Pearson bounds (STATISTICS.md).
-    std::vector<StratumCount> counts;
-    double covered = 0.0;
-    if (campaign.mode == CampaignMode::stratified) {
-        for (std::size_t s = 0; s < strata.size(); ++s) {
-            StratumCount count{strata[s].weight, 0, 0};
-            bool counts_here = false;
-            for (const Row& row : rows) {
-                if (row.stratum != static_cast<int>(s)) continue;
-                ++count.trials;
-                counts_here = counts_here || select(row);
-                count.events += row.overrun && select(row) ? 1 : 0;
-            }
-            if (counts_here || count.trials == 0) counts.push_back(count);
-        }
-        e.method = "stratified, Bonferroni-combined Clopper-Pearson";
-    } else {
-        std::map<std::uint64_t, StratumCount> groups;
-        for (const Row& row : rows) {
-            if (!select(row)) continue;
-            auto [it, fresh] = groups.try_emplace(row.fault_mask, StratumCount{1.0, 0, 0});
-            if (fresh)
-                for (std::size_t i = 0; i < campaign.faults.size(); ++i) {
-                    const double p = campaign.faults[i].probability;
-                    it->second.weight *= (row.fault_mask >> i) & 1U ? p : 1.0 - p;
-                }
-            ++it->second.trials;
-            it->second.events += row.overrun ? 1 : 0;
-        }
-        for (const auto& [mask, count] : groups) {
-            counts.push_back(count);
-            covered += count.weight;
-        }
-        std::vector<double> ratios;
-        std::vector<std::uint8_t> flags;
-        for (const Row& row : rows) {
-            ratios.push_back(row.weight);
-            flags.push_back(row.overrun && select(row) ? 1 : 0);
-        }
-        const WeightedEstimate weighted = weighted_estimate(ratios, flags);
-        e.weighted_estimate = weighted.estimate;
-        e.effective_sample_size = weighted.effective_sample_size;
-        e.method = "importance sampling grouped by fault combination, Bonferroni-combined Clopper-Pearson";
-    }
-    (void)runs_done;
-    double unseen = campaign.mode == CampaignMode::stratified ? residual : std::max(0.0, 1.0 - covered);
-    if (!add_residual) unseen = 0.0;
-    const StratifiedEstimate estimate = stratified_estimate(counts, unseen, confidence);
-    e.probability = estimate.estimate;
-    e.ci_low = estimate.low;
-    e.ci_high = estimate.high;
-    return e;
-}
-
 double metric_statistic(const DistributionSummary& s, std::string_view stat) {
     if (stat == "mean") return s.mean;
     if (stat == "sd") return s.sd;
@@ -178,7 +65,7 @@ double metric_statistic(const DistributionSummary& s, std::string_view stat) {
 }
 
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
-                         long runs_done, double residual, const ConfigurationStatistics& stats,
+                         double residual, const ConfigurationStatistics& stats,
                          const Criterion& criterion) {
     CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true};
     const std::string& m = criterion.metric;
@@ -191,8 +78,8 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
             return true;
         };
         const bool add_residual = m != "performance_overrun_probability" && !no_fault;
-        const ProbabilityEstimate e =
-            probability_of(campaign, strata, rows, runs_done, criterion.confidence, residual, select, add_residual);
+        const ProbabilityEstimate e = event_probability(campaign, strata, rows, criterion.confidence, residual,
+                                                        is_overrun_row, select, add_residual);
         result.value = e.probability * per;
         // A maximum holds when the whole interval is below it; a minimum when it is above.
         if (criterion.max) result.holds = result.holds && e.ci_high * per <= *criterion.max;
@@ -249,11 +136,9 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     s.no_fault_brake_pressure_median_pa = summarise(pressure_nf, equal_weights);
 
     const double conf = campaign.confidence;
-    s.overrun = probability_of(campaign, strata, rows, runs_done, conf, residual, [](const Row&) { return true; }, true);
-    s.performance_overrun = probability_of(campaign, strata, rows, runs_done, conf, residual,
-                                           [](const Row& r) { return r.fault_mask == 0; }, false);
-    s.failure_overrun = probability_of(campaign, strata, rows, runs_done, conf, residual,
-                                       [](const Row& r) { return r.fault_mask != 0; }, true);
+    s.overrun = event_probability(campaign, strata, rows, conf, residual, is_overrun_row, any_row, true);
+    s.performance_overrun = event_probability(campaign, strata, rows, conf, residual, is_overrun_row, no_fault_row, false);
+    s.failure_overrun = event_probability(campaign, strata, rows, conf, residual, is_overrun_row, faulty_row, true);
 
     for (std::size_t i = 0; i < campaign.faults.size(); ++i) {
         FaultBreakdown f;
@@ -318,7 +203,7 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoin
     for (const Criterion& criterion : campaign.criteria)
         for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
             if (criterion.configuration && *criterion.configuration != campaign.configurations[c]) continue;
-            result.criteria.push_back(evaluate(campaign, strata, rows[c], runs_done, result.residual_mass,
+            result.criteria.push_back(evaluate(campaign, strata, rows[c], result.residual_mass,
                                                result.configurations[c], criterion));
             result.all_criteria_hold = result.all_criteria_hold && result.criteria.back().holds;
         }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "campaign.h"
+#include "campaign_rows.h"
 #include "checkpoint.h"
 #include "intervals.h"
 #include "strata.h"
@@ -22,16 +23,6 @@ struct DistributionSummary {
     double mean = 0, sd = 0, p50 = 0, p90 = 0, p95 = 0, p99 = 0, p999 = 0, max = 0, min = 0;
 };
 
-struct ProbabilityEstimate {
-    double probability = 0;   ///< point estimate per landing
-    double ci_low = 0, ci_high = 1;
-    double confidence = 0.95;
-    long events = 0;          ///< overruns counted (unweighted)
-    long trials = 0;
-    std::string method;       ///< how the interval was made
-    std::optional<double> weighted_estimate;       ///< importance sampling: Σ L 1[event] / n
-    std::optional<double> effective_sample_size;
-};
 
 struct FaultBreakdown {
     std::string fault;
