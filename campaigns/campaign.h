@@ -67,6 +67,7 @@ struct Campaign {
     double bias = 1000;              ///< importance: q = min(bias p, importance_cap)
     double importance_cap = 0.5;
     double flight_hours = 2;         ///< flight hours per landing
+    double major_factor = 1.5;       ///< a stop beyond this × the fault-free distance is a major failure condition
     double confidence = 0.95;
     std::optional<double> target_half_width;   ///< stop when the overrun interval is this narrow
     std::optional<double> max_wall_time_s;     ///< stop after this long (then not reproducible)

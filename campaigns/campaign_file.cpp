@@ -61,7 +61,7 @@ void check_shape(const Context& context, const toml::table& root) {
         throw InputError({context.file, 1, "campaign"}, "a campaign file needs a [campaign] table");
     check_keys(context, *campaign->as_table(), "campaign",
                {"name", "scenario", "configurations", "runs", "seed", "runway_length_m", "overrun_margin_m", "mode",
-                "max_order", "bias", "importance_cap", "flight_hours", "confidence", "target_half_width",
+                "max_order", "bias", "importance_cap", "flight_hours", "major_factor", "confidence", "target_half_width",
                 "max_wall_time_s"});
     for (const char* table : {"set", "inputs"})
         if (const toml::node* node = root.get(table); node && !node->is_table())
@@ -104,6 +104,7 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
     positive("bias", c.bias, 1, 1e9);
     positive("importance_cap", c.importance_cap, 1e-6, 0.99);
     positive("flight_hours", c.flight_hours, 1e-3, 1e3);
+    positive("major_factor", c.major_factor, 1, 100);
     positive("confidence", c.confidence, 0.5, 0.999999);
     if (const toml::node* node = t.get("target_half_width")) {
         double width = 0;

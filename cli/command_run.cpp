@@ -17,6 +17,7 @@
 #include "campaign_statistics.h"
 #include "commands.h"
 #include "engine.h"
+#include "junit_xml.h"
 #include "progress.h"
 #include "runs_csv.h"
 #include "summary_json.h"
@@ -113,6 +114,9 @@ int run_run(const RunOptions& options) {
         AtomicFile summary(out + "/summary.json");
         summary.stream() << summary_json(campaign, statistics, provenance).dump(2) << '\n';
         summary.commit();
+        AtomicFile junit(out + "/junit.xml");
+        write_junit_xml(junit.stream(), campaign, statistics);
+        junit.commit();
     }
     std::filesystem::remove(checkpoint_path);
     print_summary(campaign, statistics, out);

@@ -3,7 +3,9 @@ add_library(isbs_reports
   campaign_rows.cpp
   campaign_statistics.cpp
   intervals.cpp
+  junit_xml.cpp
   quantiles.cpp
+  risk.cpp
   runs_csv.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)

@@ -153,6 +153,11 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
                          ci.low, ci.high, conf, f.overruns, f.runs_with, "Clopper-Pearson", std::nullopt, std::nullopt};
         s.faults.push_back(f);
     }
+    s.fault_free_distance_m =
+        s.no_fault_stop_distance_m.n > 0 ? s.no_fault_stop_distance_m.p50 : s.stop_distance_m.p50;
+    s.exceedance = exceedance_curve(campaign, strata, rows, residual, 60);
+    s.hazards = hazard_classification(campaign, strata, rows, residual, s.fault_free_distance_m);
+    s.single_failures = single_failure_checks(campaign, rows, s.fault_free_distance_m);
     if (campaign.mode == CampaignMode::stratified) {
         for (std::size_t k = 0; k < strata.size(); ++k) {
             StratumSummary st{strata[k].label, strata[k].weight, 0, 0, {}};

@@ -14,6 +14,7 @@
 #include "campaign_rows.h"
 #include "checkpoint.h"
 #include "intervals.h"
+#include "risk.h"
 #include "strata.h"
 
 namespace isbs {
@@ -52,6 +53,10 @@ struct ConfigurationStatistics {
     ProbabilityEstimate failure_overrun;        ///< P(overrun, at least one fault)
     std::vector<FaultBreakdown> faults;
     std::vector<StratumSummary> strata;         ///< stratified mode
+    double fault_free_distance_m = 0;           ///< the no-fault median stop distance
+    std::vector<ExceedancePoint> exceedance;    ///< P(stop distance > d)
+    std::vector<HazardClass> hazards;
+    std::vector<SingleFailureCheck> single_failures;
 };
 
 struct PairedComparison {

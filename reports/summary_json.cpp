@@ -41,6 +41,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                      {"configurations", configurations},
                      {"runway_length_m", campaign.runway_length_m},
                      {"flight_hours_per_landing", campaign.flight_hours},
+                     {"major_factor", campaign.major_factor},
                      {"confidence", campaign.confidence}};
     if (campaign.mode == CampaignMode::stratified) {
         j["campaign"]["max_order"] = campaign.max_order;
@@ -84,6 +85,34 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                                   {"conditional_overrun", probability_json(st.conditional)}});
             cj["strata"] = strata;
         }
+        cj["fault_free_stop_distance_m"] = c.fault_free_distance_m;
+        Json hazards = Json::array();
+        for (const HazardClass& h : c.hazards)
+            hazards.push_back({{"class", h.name},
+                               {"outcome", h.outcome},
+                               {"per_landing", probability_json(h.per_landing)},
+                               {"per_flight_hour", h.per_flight_hour},
+                               {"upper_per_flight_hour", h.upper_per_flight_hour},
+                               {"band_per_flight_hour", h.band_per_flight_hour},
+                               {"holds", h.holds}});
+        cj["hazards"] = hazards;
+        Json singles = Json::array();
+        for (const SingleFailureCheck& f : c.single_failures)
+            singles.push_back({{"fault", f.fault},
+                               {"runs", f.runs},
+                               {"worst_stop_distance_m", f.worst_stop_distance_m},
+                               {"reference_m", f.reference_m},
+                               {"worst_ratio", f.worst_ratio},
+                               {"holds", f.holds},
+                               {"method", f.method}});
+        cj["single_failures"] = singles;
+        Json exceedance = Json::array();
+        for (const ExceedancePoint& p : c.exceedance)
+            exceedance.push_back({{"distance_m", p.distance_m},
+                                  {"probability", p.exceedance.probability},
+                                  {"ci_low", p.exceedance.ci_low},
+                                  {"ci_high", p.exceedance.ci_high}});
+        cj["stop_distance_exceedance"] = exceedance;
         per_configuration[id(c.configuration)] = cj;
     }
     j["configurations"] = per_configuration;

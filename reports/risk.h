@@ -1,0 +1,55 @@
+#pragma once
+// Risk views of a campaign's runs, per configuration: the exceedance curve of stop
+// distance with pointwise confidence bands, the hazard classification against the
+// airworthiness bands per flight hour (FAULTS.md §6), and the brake rules'
+// single-failure check (stop distance with any single failure ≤ 2× fault-free).
+
+#include <string>
+#include <vector>
+
+#include "campaign_rows.h"
+
+namespace isbs {
+
+struct ExceedancePoint {
+    double distance_m;
+    ProbabilityEstimate exceedance;   ///< P(stop distance > d), not-stopped runs counted as exceeding
+};
+
+/// P(D > d) on `points` distances from the shortest to the longest stop, plus the runway length.
+std::vector<ExceedancePoint> exceedance_curve(const Campaign& campaign, const std::vector<Stratum>& strata,
+                                              const Rows& rows, double residual, int points);
+
+struct HazardClass {
+    std::string name;                 ///< catastrophic, major
+    std::string outcome;              ///< what counts, in words
+    double band_per_flight_hour;      ///< the airworthiness limit
+    ProbabilityEstimate per_landing;  ///< P(outcome and at least one fault)
+    double per_flight_hour;           ///< point estimate / flight hours
+    double upper_per_flight_hour;     ///< upper bound / flight hours, compared with the band
+    bool holds;
+};
+
+/// Failure conditions (outcomes in landings with at least one fault): an overrun is
+/// catastrophic; a stop beyond major_factor × the fault-free distance (the no-fault
+/// median) but on the runway is major.
+std::vector<HazardClass> hazard_classification(const Campaign& campaign, const std::vector<Stratum>& strata,
+                                               const Rows& rows, double residual, double fault_free_distance_m);
+
+struct SingleFailureCheck {
+    std::string fault;
+    long runs = 0;                    ///< runs with exactly this fault
+    double worst_stop_distance_m = 0;
+    double reference_m = 0;           ///< fault-free distance it is compared with
+    double worst_ratio = 0;           ///< worst stop distance / reference
+    bool holds = true;                ///< worst_ratio ≤ 2
+    std::string method;
+};
+
+/// For every single fault, the worst stop distance against 2× the fault-free one:
+/// run by run against the same landing without faults (stratified mode, common
+/// random numbers), else against the fault-free median.
+std::vector<SingleFailureCheck> single_failure_checks(const Campaign& campaign, const Rows& rows,
+                                                      double fault_free_distance_m);
+
+}  // namespace isbs
