@@ -8,6 +8,7 @@ add_executable(isbs
   command_catalogues.cpp
   command_params.cpp
   command_replay.cpp
+  command_report.cpp
   command_run.cpp
   command_simulate.cpp
   command_size.cpp

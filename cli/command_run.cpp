@@ -17,6 +17,7 @@
 #include "campaign_statistics.h"
 #include "commands.h"
 #include "engine.h"
+#include "html_report.h"
 #include "junit_xml.h"
 #include "progress.h"
 #include "runs_csv.h"
@@ -61,7 +62,7 @@ void print_summary(const Campaign& campaign, const CampaignStatistics& s, const 
                   << (r.criterion->max ? " <= " + format_number(*r.criterion->max) : "")
                   << (r.criterion->min ? " >= " + format_number(*r.criterion->min) : "") << '\n';
     std::cout << "campaign " << campaign.name << ": " << (s.all_criteria_hold ? "all criteria hold" : "CRITERIA FAIL")
-              << "; outputs in " << out << '\n';
+              << "; report: " << out << "/report.html\n";
 }
 
 int run_run(const RunOptions& options) {
@@ -117,8 +118,12 @@ int run_run(const RunOptions& options) {
         AtomicFile junit(out + "/junit.xml");
         write_junit_xml(junit.stream(), campaign, statistics);
         junit.commit();
+        AtomicFile report(out + "/report.html");
+        write_html_report(report.stream(), campaign, checkpoint, statistics, provenance);
+        report.commit();
     }
-    std::filesystem::remove(checkpoint_path);
+    // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
+    std::filesystem::rename(checkpoint_path, out + "/records.bin");
     print_summary(campaign, statistics, out);
     return statistics.all_criteria_hold ? 0 : 1;
 }

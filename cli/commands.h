@@ -18,5 +18,6 @@ Command add_faults(CLI::App& app);
 Command add_configs(CLI::App& app);
 Command add_run(CLI::App& app);
 Command add_replay(CLI::App& app);
+Command add_report(CLI::App& app);
 
 }  // namespace isbs::cli

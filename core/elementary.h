@@ -131,11 +131,17 @@ inline constexpr double kAtanPoly[4] = {-0x1.55555555554edp-2, 0x1.99999997a1250
 inline constexpr double kSinMaxArgument = 1024.0;
 /// Below this, sin x = x (1 − x²/6 + …) rounds to x.
 inline constexpr double kSinTiny = 0x1p-26;
+/// Up to these k = 0 and k = 1 (π/4 and 3π/4, rounded).
+inline constexpr double kPiOver4 = 0x1.921fb54442d18p-1;
+inline constexpr double k3PiOver4 = 0x1.2d97c7f3321d2p+1;
+/// π/2 = kPiOver2 + kPiOver2Tail + O(2^-108), for k = 1.
+inline constexpr double kPiOver2 = 0x1.921fb54442d18p+0;
+inline constexpr double kPiOver2Tail = 0x1.1a62633145c07p-54;
+/// Beyond 3π/4: k = round(|x| 2/π) by adding 1.5·2^52, which rounds a value in [0, 2^51) to an
+/// integer and leaves it in the low mantissa bits; π/2 = hi + mid + lo + O(2^-141), where hi
+/// has 43 significant bits and mid 39, so that k·hi and k·mid are exact for k < 2^10.
 inline constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
-/// Adding 1.5·2^52 rounds a value in [0, 2^51) to an integer and leaves it in the low mantissa bits.
 inline constexpr double kRoundShift = 0x1.8p52;
-/// π/2 = hi + mid + lo + O(2^-141); hi has 43 significant bits and mid 39, so k·hi and
-/// k·mid are exact for k < 2^10.
 inline constexpr double kPiOver2Hi = 0x1.921fb54442c00p+0;
 inline constexpr double kPiOver2Mid = 0x1.18469898cc000p-44;
 inline constexpr double kPiOver2Lo = 0x1.45c06e0e68948p-86;
@@ -194,25 +200,41 @@ inline double atan(double x) {
 /// sin(−x) = −sin(x) exactly there. For |x| > 1024, ±∞ and NaN it returns
 /// std::sin(x): accurate, but not bit-reproducible across C libraries.
 ///
-/// Method: Cody–Waite reduction r = |x| − k π/2, k = round(|x| 2/π), with π/2
-/// in three parts and the first two products exact, giving r = s + c to a
-/// relative 2^-69 (|r| ≥ 2^-60.5 for all doubles in range, the closest at
-/// x ≈ 29 π/2). Then ±sin r or ±cos r by k mod 4, from degree-13 / 14 minimax
-/// polynomials that share one evaluation. Branches only on the range and on
-/// k's parity.
+/// Method: r = |x| − k π/2 = s + c with k = round(|x| 2/π). For k ≤ 1 (|x| < 3π/4,
+/// the tyre model's range) directly, with π/2 in two parts (for k = 1 only the
+/// absolute error of r matters); beyond, Cody–Waite with π/2 in three parts and
+/// the first two products exact, to a relative 2^-69 (|r| ≥ 2^-60.5 for all
+/// doubles in range, the closest at x ≈ 29 π/2). Then ±sin r or ±cos r by
+/// k mod 4, from degree-13 / 14 minimax polynomials sharing one evaluation.
+/// Branches on the range of x and on k's parity: predictable while, as in the
+/// tyre model, consecutive arguments stay in the same quadrant.
 inline double sin(double x) {
     using namespace detail;
     const double ax = std::fabs(x);
     if (!(ax <= kSinMaxArgument)) return std::sin(x);
     if (ax < kSinTiny) return x;
 
-    const double shifted = ax * kTwoOverPi + kRoundShift;
-    const double k = shifted - kRoundShift;
-    const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted) & 3;  // k mod 4
-    const double r1 = ax - k * kPiOver2Hi;  // exact
-    const double p2 = k * kPiOver2Mid;      // exact
-    const double s = r1 - p2;
-    const double c = ((r1 - s) - p2) - k * kPiOver2Lo;  // (r1 − s) − p2 is exact (Fast2Sum)
+    // r = |x| − k π/2 = s + c, quadrant = k mod 4.
+    double s, c;
+    std::uint64_t quadrant;
+    if (ax < kPiOver4) {  // k = 0
+        s = ax;
+        c = 0.0;
+        quadrant = 0;
+    } else if (ax < k3PiOver4) {  // k = 1
+        const double r1 = ax - kPiOver2;  // exact (Sterbenz)
+        s = r1 - kPiOver2Tail;
+        c = (r1 - s) - kPiOver2Tail;  // exact (Fast2Sum)
+        quadrant = 1;
+    } else {
+        const double shifted = ax * kTwoOverPi + kRoundShift;
+        const double k = shifted - kRoundShift;
+        quadrant = std::bit_cast<std::uint64_t>(shifted) & 3;  // k mod 4
+        const double r1 = ax - k * kPiOver2Hi;  // exact
+        const double p2 = k * kPiOver2Mid;      // exact
+        s = r1 - p2;
+        c = ((r1 - s) - p2) - k * kPiOver2Lo;  // (r1 − s) − p2 is exact (Fast2Sum)
+    }
 
     const double z = s * s;
     const double z2 = z * z;

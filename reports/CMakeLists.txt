@@ -2,11 +2,13 @@
 add_library(isbs_reports
   campaign_rows.cpp
   campaign_statistics.cpp
+  html_report.cpp
   intervals.cpp
   junit_xml.cpp
   quantiles.cpp
   risk.cpp
   runs_csv.cpp
+  svg_plot.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)
 target_include_directories(isbs_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -25,6 +25,7 @@ add_executable(isbs_tests
   test_quantiles.cpp
   test_redundancy.cpp
   test_reference_scenarios.cpp
+  test_report.cpp
   test_scenarios.cpp
   test_sizing.cpp)
 target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core
@@ -43,3 +44,8 @@ catch_discover_tests(isbs_allocation_tests)
 # The smoke campaign: fails the build when one of its criteria breaks (exit code 1).
 add_test(NAME smoke-campaign
          COMMAND isbs run ${PROJECT_SOURCE_DIR}/campaigns/smoke.toml --out ${CMAKE_CURRENT_BINARY_DIR}/smoke --threads 2)
+
+# The report renders in headless Chromium (Debian chromium, installed by scripts/install-deps.sh).
+add_test(NAME report-renders-in-chromium
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:isbs>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/determinism.toml ${CMAKE_CURRENT_BINARY_DIR}/render)

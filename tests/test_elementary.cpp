@@ -1,7 +1,7 @@
 // isbs::elementary::atan / sin against the long-double std::atan / std::sin (glibc's
 // atanl / sinl: a 64-bit mantissa, within ~2^-11 double ulp of exact), in ulps of the
-// exact result. The model needs 2 ulp; the measured worst cases are 0.58 (atan) and
-// 0.84 ulp (sin).
+// exact result. The model needs 2 ulp; the worst cases seen in 10^8 random arguments
+// are 0.59 (atan) and 0.87 ulp (sin).
 
 #include <catch2/catch.hpp>
 

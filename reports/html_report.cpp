@@ -1,0 +1,330 @@
+#include "html_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "configurations.h"
+#include "engine.h"
+#include "junit_xml.h"
+#include "runs_csv.h"
+#include "svg_plot.h"
+#include "tyre.h"
+
+namespace isbs {
+namespace {
+
+/// Fixed precision for every number the report shows (golden-file stable).
+std::string num(double value, int significant = 4) {
+    if (std::isnan(value)) return "–";
+    if (std::isinf(value)) return value > 0 ? "∞" : "−∞";
+    char text[48];
+    std::snprintf(text, sizeof text, "%.*g", significant, value);
+    return text;
+}
+
+std::string interval(const ProbabilityEstimate& e) {
+    return num(e.probability) + " <span class=dim>[" + num(e.ci_low) + ", " + num(e.ci_high) + "]</span>";
+}
+
+std::string config_id(Configuration c) { return std::string(configuration_info(c).id); }
+
+/// One tick of a re-simulated run, decimated for plotting.
+class TraceRecorder : public TickObserver {
+public:
+    explicit TraceRecorder(const Parameters& plant) : plant_(plant) {}
+    void on_tick(const TickSample& s) override {
+        if (tick_++ % 10 != 0) return;
+        time.push_back(s.time_s);
+        ground_speed.push_back(s.state[kGroundSpeed]);
+        wheel_speed.push_back(s.state[kWheelSpeed] * plant_.wheel.radius_m);
+        slip.push_back(slip_ratio(plant_, s.state[kGroundSpeed], s.state[kWheelSpeed]));
+        supply_mpa.push_back(s.state[kSupplyPressure] * 1e-6);
+        brake_mpa.push_back(s.state[kBrakePressure] * 1e-6);
+    }
+    std::vector<double> time, ground_speed, wheel_speed, slip, supply_mpa, brake_mpa;
+
+private:
+    const Parameters& plant_;
+    long tick_ = 0;
+};
+
+void write_style(std::ostream& out) {
+    out << "<style>\n"
+           "body{font-family:system-ui,sans-serif;margin:2rem auto;max-width:1100px;padding:0 1rem;color:#222;"
+           "line-height:1.4}\n"
+           "h1{font-size:1.6rem}h2{font-size:1.25rem;border-bottom:1px solid #ccc;padding-bottom:.2rem;margin-top:2rem}"
+           "h3{font-size:1.05rem}\n"
+           "table{border-collapse:collapse;margin:.5rem 0;font-size:.9rem}th,td{border:1px solid #ddd;"
+           "padding:.25rem .5rem;text-align:left;vertical-align:top}th{background:#f4f4f4}\n"
+           "td.n{text-align:right;font-variant-numeric:tabular-nums}.dim{color:#666}\n"
+           ".pass{color:#fff;background:#1a7f37;padding:0 .4rem;border-radius:3px}"
+           ".fail{color:#fff;background:#cf222e;padding:0 .4rem;border-radius:3px}\n"
+           ".verdict{font-size:1.2rem;padding:.6rem 1rem;border-radius:6px;margin:1rem 0}"
+           ".verdict.ok{background:#dafbe1}.verdict.bad{background:#ffebe9}\n"
+           "code{background:#f4f4f4;padding:.1rem .3rem;border-radius:3px;font-size:.85rem}\n"
+           ".plots{display:flex;flex-wrap:wrap;gap:1rem}.plots svg{max-width:100%;height:auto}\n"
+           "@media print{body{margin:0;max-width:none}.plots{display:block}h2{break-after:avoid}"
+           "svg{break-inside:avoid}}\n"
+           "</style>\n";
+}
+
+void write_verdict(std::ostream& out, const CampaignStatistics& s) {
+    long failing = 0;
+    for (const auto& r : s.criteria) failing += r.holds ? 0 : 1;
+    out << "<h2 id=verdict>Verdict</h2>\n<div class=\"verdict " << (failing ? "bad" : "ok") << "\">"
+        << (failing ? "<span class=fail>FAIL</span> " + std::to_string(failing) + " of " +
+                          std::to_string(s.criteria.size()) + " criteria fail"
+                    : "<span class=pass>PASS</span> all " + std::to_string(s.criteria.size()) + " criteria hold")
+        << "</div>\n<table><tr><th>criterion</th><th>configuration</th><th>metric</th><th>value</th>"
+           "<th>confidence bound</th><th>limit</th><th>result</th></tr>\n";
+    for (const auto& r : s.criteria) {
+        std::string limit;
+        if (r.criterion->max) limit += "≤ " + num(*r.criterion->max);
+        if (r.criterion->min) limit += (limit.empty() ? "" : ", ") + std::string("≥ ") + num(*r.criterion->min);
+        if (r.criterion->per == CriterionPer::flight_hour) limit += " per flight hour";
+        out << "<tr><td>" << xml_escape(r.criterion->name) << "</td><td>" << config_id(r.configuration) << "</td><td><code>"
+            << r.criterion->metric << "</code>" << (r.criterion->stratum.empty() ? "" : " (" + r.criterion->stratum + ")")
+            << "</td><td class=n>" << num(r.value) << "</td><td class=n>" << (r.bound ? num(*r.bound) : "–")
+            << "</td><td>" << limit << "</td><td>" << (r.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>")
+            << "</td></tr>\n";
+    }
+    out << "</table>\n";
+}
+
+void write_campaign(std::ostream& out, const Campaign& c) {
+    out << "<h2 id=campaign>Campaign</h2>\n<table>"
+        << "<tr><th>file</th><td><code>" << xml_escape(c.file) << "</code> <span class=dim>(hash " << c.file_hash
+        << ")</span></td></tr><tr><th>scenario</th><td>" << xml_escape(c.scenario.name) << "</td></tr><tr><th>seed</th><td>"
+        << c.seed << "</td></tr><tr><th>mode</th><td>" << mode_name(c.mode)
+        << (c.mode == CampaignMode::stratified ? ", fault combinations up to order " + std::to_string(c.max_order) : "")
+        << (c.mode == CampaignMode::importance ? ", bias " + num(c.bias) : "") << "</td></tr><tr><th>runs</th><td>"
+        << c.runs << (c.mode == CampaignMode::stratified ? " per stratum" : "") << " per configuration</td></tr>"
+        << "<tr><th>configurations</th><td>";
+    for (const auto k : c.configurations) out << config_id(k) << " ";
+    out << "</td></tr><tr><th>runway available</th><td>" << num(c.runway_length_m) << " m</td></tr>"
+        << "<tr><th>landings per flight hour</th><td>1 per " << num(c.flight_hours) << " h</td></tr>"
+        << "<tr><th>confidence</th><td>" << num(c.confidence) << "</td></tr></table>\n";
+    out << "<h3>Uncertain inputs (plant only; the controller keeps the scenario's values)</h3>\n<table>"
+           "<tr><th>input</th><th>distribution</th></tr>";
+    for (const auto& input : c.inputs)
+        out << "<tr><td><code>" << input.key << "</code></td><td>" << xml_escape(describe(input.distribution)) << "</td></tr>";
+    out << "</table>\n<h3>Faults</h3>\n<table><tr><th>fault</th><th>probability per landing</th><th>onset (s)</th>"
+           "<th>parameters</th></tr>";
+    for (const auto& f : c.faults) {
+        out << "<tr><td>" << f.name << "</td><td class=n>" << num(f.probability) << "</td><td>"
+            << xml_escape(describe(f.onset_s)) << "</td><td>";
+        if (!f.mode.names.empty()) out << "mode " << xml_escape(describe(f.mode)) << "; ";
+        for (const auto& p : f.parameters) out << p.key << " " << xml_escape(describe(p.distribution)) << "; ";
+        out << "</td></tr>";
+    }
+    out << "</table>\n";
+}
+
+void write_statistics(std::ostream& out, const Campaign& campaign, const CampaignStatistics& s) {
+    out << "<h2 id=statistics>Statistics per configuration</h2>\n<table><tr><th></th>";
+    for (const auto& c : s.configurations) out << "<th>" << config_id(c.configuration) << "</th>";
+    out << "</tr>\n";
+    const auto row = [&](const std::string& label, auto cell) {
+        out << "<tr><th>" << label << "</th>";
+        for (const auto& c : s.configurations) out << "<td class=n>" << cell(c) << "</td>";
+        out << "</tr>\n";
+    };
+    row("runs", [](const ConfigurationStatistics& c) { return std::to_string(c.runs); });
+    row("stopped", [](const ConfigurationStatistics& c) { return std::to_string(c.stopped); });
+    row("overrun (ended past the runway)", [](const ConfigurationStatistics& c) { return std::to_string(c.overrun_terminated); });
+    row("not stopped at t_max", [](const ConfigurationStatistics& c) { return std::to_string(c.not_stopped); });
+    row("numerical failures", [](const ConfigurationStatistics& c) { return std::to_string(c.numerical_failures); });
+    for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
+             {"mean", &DistributionSummary::mean}, {"sd", &DistributionSummary::sd}, {"P50", &DistributionSummary::p50},
+             {"P90", &DistributionSummary::p90}, {"P95", &DistributionSummary::p95}, {"P99", &DistributionSummary::p99},
+             {"P99.9", &DistributionSummary::p999}, {"max", &DistributionSummary::max}})
+        row("stop distance " + label + " (m)", [&](const ConfigurationStatistics& c) { return num(c.stop_distance_m.*pick); });
+    for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
+             {"P50", &DistributionSummary::p50}, {"P99", &DistributionSummary::p99}, {"min", &DistributionSummary::min}})
+        row("median brake pressure " + label + " (MPa)",
+            [&](const ConfigurationStatistics& c) { return num(c.brake_pressure_median_pa.*pick * 1e-6); });
+    row("P(overrun) per landing", [](const ConfigurationStatistics& c) { return interval(c.overrun); });
+    row("performance risk P(overrun, no fault)", [](const ConfigurationStatistics& c) { return interval(c.performance_overrun); });
+    row("failure risk P(overrun, ≥ 1 fault)", [](const ConfigurationStatistics& c) { return interval(c.failure_overrun); });
+    out << "</table>\n<p class=dim>Intervals: " << num(campaign.confidence * 100, 3) << " %, "
+        << (s.configurations.empty() ? "" : s.configurations.front().overrun.method)
+        << (campaign.mode == CampaignMode::stratified ? "; residual mass of combinations not enumerated " +
+                                                            num(s.residual_mass) + " (added to every upper bound)"
+                                                      : "")
+        << ". Runs that did not stop count as overruns.</p>\n";
+
+    out << "<h3>Hazard classification (failure conditions, per flight hour)</h3>\n<table><tr><th>configuration</th>"
+           "<th>class</th><th>outcome</th><th>per flight hour</th><th>upper bound</th><th>band</th><th>result</th></tr>";
+    for (const auto& c : s.configurations)
+        for (const auto& h : c.hazards)
+            out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << h.name << "</td><td>" << h.outcome
+                << "</td><td class=n>" << num(h.per_flight_hour) << "</td><td class=n>" << num(h.upper_per_flight_hour)
+                << "</td><td class=n>≤ " << num(h.band_per_flight_hour) << "</td><td>"
+                << (h.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>") << "</td></tr>";
+    out << "</table>\n<h3>Single-failure check (stop distance with one failure ≤ 2× fault-free)</h3>\n<table><tr>"
+           "<th>configuration</th><th>fault</th><th>runs</th><th>worst stop (m)</th><th>reference (m)</th>"
+           "<th>ratio</th><th>result</th></tr>";
+    for (const auto& c : s.configurations)
+        for (const auto& f : c.single_failures)
+            out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << f.fault << "</td><td class=n>" << f.runs
+                << "</td><td class=n>" << num(f.worst_stop_distance_m) << "</td><td class=n>" << num(f.reference_m)
+                << "</td><td class=n>" << num(f.worst_ratio, 3) << "</td><td>"
+                << (f.runs == 0 ? "no runs" : f.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>")
+                << "</td></tr>";
+    out << "</table>\n<h3>Per-fault breakdown</h3>\n<table><tr><th>configuration</th><th>fault</th><th>runs with it</th>"
+           "<th>overruns</th><th>P(overrun | present)</th></tr>";
+    for (const auto& c : s.configurations)
+        for (const auto& f : c.faults)
+            out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << f.fault << "</td><td class=n>" << f.runs_with
+                << "</td><td class=n>" << f.overruns << "</td><td class=n>" << interval(f.conditional) << "</td></tr>";
+    out << "</table>\n";
+    if (!s.comparisons.empty()) {
+        out << "<h3>Paired comparison of configurations (common random numbers)</h3>\n<table><tr><th>A</th><th>B</th>"
+               "<th>mean stop-distance difference A − B (m)</th><th>only A overruns</th><th>only B overruns</th>"
+               "<th>McNemar exact p</th></tr>";
+        for (const auto& p : s.comparisons)
+            out << "<tr><td>" << config_id(p.a) << "</td><td>" << config_id(p.b) << "</td><td class=n>"
+                << num(p.stop_distance_difference_m.mean) << " <span class=dim>[" << num(p.stop_distance_difference_m.low)
+                << ", " << num(p.stop_distance_difference_m.high) << "]</span></td><td class=n>" << p.only_a_overruns
+                << "</td><td class=n>" << p.only_b_overruns << "</td><td class=n>" << num(p.mcnemar_p) << "</td></tr>";
+        out << "</table>\n";
+    }
+}
+
+void write_plots(std::ostream& out, const Campaign& campaign, const CampaignStatistics& s,
+                 const std::vector<Rows>& rows) {
+    out << "<h2 id=plots>Plots</h2>\n<div class=plots>\n";
+    for (std::size_t c = 0; c < s.configurations.size(); ++c) {
+        std::vector<double> distances, pressures;
+        for (const Row& row : rows[c]) {
+            distances.push_back(row.stop_distance_m);
+            if (!std::isnan(row.brake_pressure_median_pa)) pressures.push_back(row.brake_pressure_median_pa * 1e-6);
+        }
+        const std::string id = config_id(s.configurations[c].configuration);
+        out << histogram({"Stop distance, " + id + " (runs)", {"stop distance from touchdown (m)"}, {"runs"}}, distances,
+                         40, campaign.runway_length_m, "runway end")
+            << '\n'
+            << histogram({"Median brake pressure while anti-skid is on, " + id, {"brake pressure (MPa)"}, {"runs"}},
+                         pressures, 30)
+            << '\n';
+    }
+    std::vector<Series> curves;
+    std::vector<Band> bands;
+    for (const auto& c : s.configurations) {
+        Series curve{config_id(c.configuration), {}, {}};
+        Band band{{}, {}, {}, config_id(c.configuration) + " " + num(campaign.confidence * 100, 3) + " % band"};
+        for (const auto& p : c.exceedance) {
+            curve.x.push_back(p.distance_m);
+            curve.y.push_back(p.exceedance.probability);
+            band.x.push_back(p.distance_m);
+            band.low.push_back(p.exceedance.ci_low);
+            band.high.push_back(p.exceedance.ci_high);
+        }
+        curves.push_back(curve);
+        bands.push_back(band);
+    }
+    out << line_plot({"Exceedance of stop distance P(D > d)", {"stop distance d (m)"}, {"probability per landing", true}},
+                     curves, bands, true)
+        << '\n';
+    std::vector<std::string> categories;
+    std::vector<Series> groups;
+    for (const auto& c : s.configurations) categories.push_back(config_id(c.configuration));
+    Series upper{"P(overrun) upper bound", {}, {}}, failure{"failure risk upper bound", {}, {}};
+    for (const auto& c : s.configurations) {
+        upper.y.push_back(c.overrun.ci_high);
+        failure.y.push_back(c.failure_overrun.ci_high);
+    }
+    out << bar_chart({"Configuration comparison: overrun probability (upper bounds)", {"configuration"},
+                      {"probability per landing", true}},
+                     categories, {upper, failure})
+        << '\n';
+    if (!campaign.faults.empty()) {
+        std::vector<std::string> faults;
+        for (const auto& f : campaign.faults) faults.push_back(f.name);
+        std::vector<Series> per_fault;
+        for (const auto& c : s.configurations) {
+            Series series{config_id(c.configuration), {}, {}};
+            for (const auto& f : c.faults) series.y.push_back(f.conditional.probability);
+            per_fault.push_back(series);
+        }
+        out << bar_chart({"Per-fault breakdown: P(overrun | fault present)", {"fault"}, {"probability"}}, faults, per_fault)
+            << '\n';
+    }
+    out << "</div>\n";
+}
+
+void write_worst_runs(std::ostream& out, const Campaign& campaign, const std::vector<Rows>& rows, int count) {
+    struct Worst {
+        std::size_t configuration;
+        const Row* row;
+    };
+    std::vector<Worst> all;
+    for (std::size_t c = 0; c < rows.size(); ++c)
+        for (const Row& row : rows[c]) all.push_back({c, &row});
+    std::stable_sort(all.begin(), all.end(),
+                     [](const Worst& a, const Worst& b) { return a.row->stop_distance_m > b.row->stop_distance_m; });
+    if (all.size() > static_cast<std::size_t>(count)) all.resize(static_cast<std::size_t>(count));
+    const std::vector<Stratum> strata = campaign_strata(campaign);
+    out << "<h2 id=worst>Worst runs</h2>\n";
+    for (const Worst& w : all) {
+        const Configuration configuration = campaign.configurations[w.configuration];
+        const std::string stratum = strata[static_cast<std::size_t>(w.row->stratum)].label;
+        std::string command = "isbs replay " + campaign.file + " --run " + std::to_string(w.row->run) + " --config " +
+                              config_id(configuration);
+        if (campaign.mode == CampaignMode::stratified) command += " --stratum " + stratum;
+        TraceRecorder trace(campaign.scenario.parameters);
+        const RunRecord record =
+            replay_run(campaign, w.row->stratum, w.row->run, static_cast<int>(w.configuration), &trace);
+        std::string faults;
+        for (std::size_t f = 0; f < record.faults.size(); ++f)
+            if (record.faults[f].present)
+                faults += (faults.empty() ? "" : ", ") + campaign.faults[f].name + " @ " +
+                          num(record.faults[f].onset_s) + " s";
+        out << "<h3>Run " << w.row->run << ", " << config_id(configuration)
+            << (campaign.mode == CampaignMode::stratified ? ", stratum " + stratum : "") << ": "
+            << num(w.row->stop_distance_m) << " m, " << status_name(w.row->status) << "</h3>\n<p>Faults: "
+            << (faults.empty() ? "none" : xml_escape(faults)) << ". Replay: <code>" << xml_escape(command)
+            << "</code></p>\n<div class=plots>\n"
+            << line_plot({"Speeds", {"time (s)"}, {"speed (m/s)"}},
+                         {{"ground speed v", trace.time, trace.ground_speed}, {"wheel speed ωR", trace.time, trace.wheel_speed}})
+            << line_plot({"Slip", {"time (s)"}, {"slip ratio", false, -0.05, 1.0}}, {{"slip", trace.time, trace.slip}})
+            << line_plot({"Pressures", {"time (s)"}, {"pressure (MPa)"}},
+                         {{"supply p_s", trace.time, trace.supply_mpa}, {"brake p_b", trace.time, trace.brake_mpa}})
+            << "</div>\n";
+    }
+}
+
+void write_provenance(std::ostream& out, const Provenance& p) {
+    out << "<h2 id=provenance>Provenance</h2>\n<table><tr><th>isbs</th><td>" << xml_escape(p.version) << " ("
+        << xml_escape(p.git_commit) << ")</td></tr><tr><th>compiler</th><td>" << xml_escape(p.compiler)
+        << "</td></tr><tr><th>host</th><td>" << xml_escape(p.host) << "</td></tr><tr><th>started</th><td>"
+        << xml_escape(p.started_utc) << "</td></tr><tr><th>threads</th><td>" << p.threads
+        << "</td></tr><tr><th>wall time</th><td>" << num(p.wall_time_s) << " s</td></tr>"
+        << (p.stopped_early ? "<tr><th>stopping rule</th><td>ended the campaign early</td></tr>" : "") << "</table>\n";
+}
+
+}  // namespace
+
+void write_html_report(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint,
+                       const CampaignStatistics& statistics, const Provenance& provenance, int worst_runs) {
+    const std::vector<Rows> rows = read_rows(campaign, checkpoint, statistics.runs_done);
+    out << "<!DOCTYPE html>\n<html lang=en>\n<head>\n<meta charset=utf-8>\n"
+           "<meta name=viewport content=\"width=device-width, initial-scale=1\">\n<title>isbs campaign "
+        << xml_escape(campaign.name) << "</title>\n";
+    write_style(out);
+    out << "</head>\n<body>\n<h1>isbs campaign report: " << xml_escape(campaign.name) << "</h1>\n"
+        << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
+           "<a href=\"#statistics\">statistics</a> · <a href=\"#plots\">plots</a> · <a href=\"#worst\">worst runs</a> · "
+           "<a href=\"#provenance\">provenance</a></p>\n";
+    write_verdict(out, statistics);
+    write_campaign(out, campaign);
+    write_statistics(out, campaign, statistics);
+    write_plots(out, campaign, statistics, rows);
+    write_worst_runs(out, campaign, rows, worst_runs);
+    write_provenance(out, provenance);
+    out << "</body>\n</html>\n";
+}
+
+}  // namespace isbs
