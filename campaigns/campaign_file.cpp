@@ -29,14 +29,6 @@ std::string fnv1a_hex(const std::string& bytes) {
     return hex;
 }
 
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in || !std::filesystem::is_regular_file(path)) throw InputError({path, 0, ""}, "cannot read the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 std::string range_of(double min, double max, std::string_view unit) {
     std::ostringstream out;
     out << "[" << min << ", " << max << "]" << (unit.empty() || unit == "-" ? "" : " " + std::string(unit));
@@ -176,7 +168,7 @@ void read_scenario(const Context& context, const toml::table& t, Campaign& c) {
         throw InputError(node ? at(context, *node, "campaign.scenario") : InputLocation{context.file, 1, "campaign.scenario"},
                          error.message());
     }
-    if (!builtin) c.file_hash = fnv1a_hex(c.file_hash + read_file(path));
+    if (!builtin) c.file_hash = fnv1a_hex(c.file_hash + read_input_file(path));
 }
 
 void read_set(const Context& context, const toml::table& set, Campaign& c) {
@@ -433,6 +425,6 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
     return c;
 }
 
-Campaign load_campaign(const std::string& path) { return parse_campaign(read_file(path), path); }
+Campaign load_campaign(const std::string& path) { return parse_campaign(read_input_file(path), path); }
 
 }  // namespace isbs

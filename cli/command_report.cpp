@@ -7,13 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.h"
 #include "campaign_file.h"
 #include "campaign_statistics.h"
 #include "commands.h"
 #include "html_report.h"
 #include "input_error.h"
-#include "junit_xml.h"
 #include "run_record.h"
 
 namespace isbs::cli {
@@ -47,12 +45,7 @@ int run_report(const ReportOptions& options) {
     const auto& p = summary["provenance"];
     const Provenance provenance{p["version"], p["git_commit"], p["compiler"], p["host"], p["started_utc"],
                                 p["threads"].get<int>(), p["wall_time_s"].get<double>(), p["stopped_early"].get<bool>()};
-    AtomicFile report(options.dir + "/report.html");
-    write_html_report(report.stream(), campaign, records, statistics, provenance);
-    report.commit();
-    AtomicFile junit(options.dir + "/junit.xml");
-    write_junit_xml(junit.stream(), campaign, statistics);
-    junit.commit();
+    write_report_files(options.dir, campaign, records, statistics, provenance);
     std::cout << "report: " << options.dir << "/report.html\n";
     return statistics.all_criteria_hold ? 0 : 1;
 }

@@ -18,7 +18,6 @@
 #include "commands.h"
 #include "engine.h"
 #include "html_report.h"
-#include "junit_xml.h"
 #include "progress.h"
 #include "runs_csv.h"
 #include "summary_json.h"
@@ -115,13 +114,8 @@ int run_run(const RunOptions& options) {
         AtomicFile summary(out + "/summary.json");
         summary.stream() << summary_json(campaign, statistics, provenance).dump(2) << '\n';
         summary.commit();
-        AtomicFile junit(out + "/junit.xml");
-        write_junit_xml(junit.stream(), campaign, statistics);
-        junit.commit();
-        AtomicFile report(out + "/report.html");
-        write_html_report(report.stream(), campaign, checkpoint, statistics, provenance);
-        report.commit();
     }
+    write_report_files(out, campaign, checkpoint, statistics, provenance);
     // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
     std::filesystem::rename(checkpoint_path, out + "/records.bin");
     print_summary(campaign, statistics, out);

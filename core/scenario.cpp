@@ -33,14 +33,6 @@ void apply_table(const toml::table& table, const std::string& prefix, Parameters
     }
 }
 
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in || !std::filesystem::is_regular_file(path)) throw InputError({path, 0, ""}, "cannot read the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 std::string builtin_list() {
     std::string list;
     for (const auto& name : builtin_scenario_names()) list += (list.empty() ? "" : ", ") + name;
@@ -48,6 +40,14 @@ std::string builtin_list() {
 }
 
 }  // namespace
+
+std::string read_input_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in || !std::filesystem::is_regular_file(path)) throw InputError({path, 0, ""}, "cannot read the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
 
 std::vector<std::string> builtin_scenario_names() {
     std::vector<std::string> names;
@@ -95,7 +95,7 @@ Scenario load_scenario(const std::string& name_or_file) {
     if (!std::filesystem::exists(name_or_file))
         throw InputError({"", 0, "--scenario"}, "unknown scenario '" + name_or_file + "': not a built-in (" +
                                                     builtin_list() + ") and no such file");
-    return parse_scenario(read_file(name_or_file), name_or_file);
+    return parse_scenario(read_input_file(name_or_file), name_or_file);
 }
 
 double parse_number(std::string_view text, const InputLocation& where) {

@@ -30,6 +30,9 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source);
 /// Applies "key=value" (a `--set` override) to `p`.
 void apply_override(Parameters& p, std::string_view assignment);
 
+/// The bytes of a user's input file; InputError "cannot read the file" naming it otherwise.
+std::string read_input_file(const std::string& path);
+
 /// Parses a whole string as a finite number; InputError "not a number" otherwise.
 double parse_number(std::string_view text, const struct InputLocation& where);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "atomic_file.h"
 #include "configurations.h"
 #include "engine.h"
 #include "junit_xml.h"
@@ -325,6 +326,16 @@ void write_html_report(std::ostream& out, const Campaign& campaign, const Checkp
     write_worst_runs(out, campaign, rows, worst_runs);
     write_provenance(out, provenance);
     out << "</body>\n</html>\n";
+}
+
+void write_report_files(const std::string& dir, const Campaign& campaign, const Checkpoint& checkpoint,
+                        const CampaignStatistics& statistics, const Provenance& provenance) {
+    AtomicFile junit(dir + "/junit.xml");
+    write_junit_xml(junit.stream(), campaign, statistics);
+    junit.commit();
+    AtomicFile report(dir + "/report.html");
+    write_html_report(report.stream(), campaign, checkpoint, statistics, provenance);
+    report.commit();
 }
 
 }  // namespace isbs

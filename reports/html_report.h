@@ -5,6 +5,7 @@
 // the command that replays each (their traces re-simulated), and provenance.
 
 #include <ostream>
+#include <string>
 
 #include "campaign_statistics.h"
 #include "summary_json.h"
@@ -14,5 +15,9 @@ namespace isbs {
 /// Writes the report; re-simulates the worst runs' traces (`worst_runs` of them).
 void write_html_report(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint,
                        const CampaignStatistics& statistics, const Provenance& provenance, int worst_runs = 5);
+
+/// Writes DIR/report.html and DIR/junit.xml, each whole or not at all.
+void write_report_files(const std::string& dir, const Campaign& campaign, const Checkpoint& checkpoint,
+                        const CampaignStatistics& statistics, const Provenance& provenance);
 
 }  // namespace isbs

@@ -42,6 +42,7 @@ constexpr double kMinPlotSize = 40.0;
 constexpr double kMinRightMargin = 16.0;
 constexpr double kLegendRow = 18.0, kSwatchWidth = 18.0, kSwatchGap = 6.0, kEntryGap = 16.0;
 constexpr double kMarkerLabelHeight = 16.0;
+constexpr double kHeaderGap = 8.0;  ///< between the header and the plot area
 constexpr double kClipSlack = 2.0;  ///< the clipPath's reach beyond the plot area: strokes on its edge stay whole
 constexpr double kCutSlack = 8.0;   ///< geometry is cut this far outside the plot area
 constexpr double kFar = 1e9;        ///< the farthest a point is placed, in plot sizes, before it is cut
@@ -219,8 +220,10 @@ struct Bounds {
 /// How many ticks the step gives the axis: an automatic bound moves out to the
 /// step's next multiple, a fixed one stays (ticks only inside it).
 double tick_count(const Bounds& b, const Step& step) {
-    const double first = b.lo_fixed ? std::ceil(b.lo / step.size() - kTickEps) : std::floor(b.lo / step.size() + kTickEps);
-    const double last = b.hi_fixed ? std::floor(b.hi / step.size() + kTickEps) : std::ceil(b.hi / step.size() - kTickEps);
+    const double first =
+        b.lo_fixed ? std::ceil(b.lo / step.size() - kTickEps) : std::floor(b.lo / step.size() + kTickEps);
+    const double last =
+        b.hi_fixed ? std::floor(b.hi / step.size() + kTickEps) : std::ceil(b.hi / step.size() - kTickEps);
     return last - first + 1.0;
 }
 
@@ -311,8 +314,8 @@ Range in_axis_units(const Range& data, bool logarithmic) {
 /// One axis: its domain, where it lies in pixels, and its ticks.
 struct Scale {
     bool logarithmic = false;
-    double lo = 0.0, hi = 1.0;          ///< domain in axis units (the value, or its log10)
-    double px_lo = 0.0, px_hi = 1.0;    ///< pixel positions of lo and hi
+    double lo = 0.0, hi = 1.0;             ///< domain in axis units (the value, or its log10)
+    double px_lo = 0.0, px_hi = 1.0;       ///< pixel positions of lo and hi
     std::vector<double> major{}, minor{};  ///< tick values in data units
     std::vector<std::string> labels{};     ///< of the major ticks
 
@@ -397,8 +400,10 @@ std::optional<std::pair<Point, Point>> clip_segment(Point a, Point b, const Rect
             continue;
         }
         const double t = q / p;
-        if (p < 0.0) t0 = std::max(t0, t);
-        else t1 = std::min(t1, t);
+        if (p < 0.0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
         if (t0 > t1) return std::nullopt;
     }
     const Point from = t0 > 0.0 ? Point{a.x + t0 * dx, a.y + t0 * dy} : a;
@@ -474,8 +479,10 @@ Path simplified(const Path& path) {
     for (const Point& p : path) {
         const Point q{std::round(p.x * 100.0) / 100.0, std::round(p.y * 100.0) / 100.0};
         if (!out.empty() && out.back() == q) continue;
-        if (out.size() >= 2 && between_on_axis_line(out[out.size() - 2], out.back(), q)) out.back() = q;
-        else out.push_back(q);
+        if (out.size() >= 2 && between_on_axis_line(out[out.size() - 2], out.back(), q))
+            out.back() = q;
+        else
+            out.push_back(q);
     }
     return out;
 }
@@ -535,6 +542,11 @@ struct LegendEntry {
     Swatch swatch;
 };
 
+/// A legend entry's name: the series's, or "series N" (N from 1) when it has none.
+std::string entry_name(const std::string& name, std::size_t index) {
+    return name.empty() ? "series " + std::to_string(index + 1) : name;
+}
+
 /// The canvas size: finite, within bounds, the default otherwise.
 double canvas_size(double requested, double fallback, double smallest) {
     return std::isfinite(requested) ? std::clamp(requested, smallest, 4000.0) : fallback;
@@ -571,8 +583,9 @@ Block legend_svg(const std::vector<LegendEntry>& entries, double width, double t
         const double middle = top + (static_cast<double>(r) + 0.5) * kLegendRow;
         for (std::size_t i : rows[r]) {
             block.svg += swatch_svg(entries[i], x, middle);
-            block.svg += text_element({x + kSwatchWidth + kSwatchGap, middle + 4.0},
-                                      fit_text(entries[i].name, max_text, kLegendFont), kLegendFont, "start", kTextColour);
+            block.svg +=
+                text_element({x + kSwatchWidth + kSwatchGap, middle + 4.0},
+                             fit_text(entries[i].name, max_text, kLegendFont), kLegendFont, "start", kTextColour);
             x += entry_width[i] + kEntryGap;
         }
     }
@@ -681,7 +694,8 @@ std::string axes_svg(const Frame& f, const PlotOptions& o) {
         out += line_element({x, p.bottom}, {x, p.bottom + kMinorTickLength}, kAxisColour, kThinStroke);
     }
     out += line_element({p.left, p.top}, {p.left, p.bottom}, kAxisColour, kThinStroke, " stroke-linecap=\"square\"");
-    out += line_element({p.left, p.bottom}, {p.right, p.bottom}, kAxisColour, kThinStroke, " stroke-linecap=\"square\"");
+    out +=
+        line_element({p.left, p.bottom}, {p.right, p.bottom}, kAxisColour, kThinStroke, " stroke-linecap=\"square\"");
     if (!o.x.label.empty())
         out += text_element({0.5 * (p.left + p.right), f.height - kPad - 4.0},
                             fit_text(o.x.label, p.right - p.left, kLabelFont), kLabelFont, "middle", kTextColour);
@@ -712,10 +726,10 @@ std::uint64_t fnv1a(std::uint64_t h, std::string_view text) {
 /// content, so that plots inlined in one page never share an id unless identical.
 std::string assemble(const PlotOptions& o, const Frame& f, const std::string& under, const std::string& data,
                      const std::string& over) {
-    const std::string open = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + num(f.width) + " " +
-                             num(f.height) + "\" role=\"img\"" + attr("aria-label", o.title.empty() ? "plot" : o.title) +
-                             attr("width", f.width) + attr("height", f.height) +
-                             " style=\"max-width:100%;height:auto\" font-family=\"system-ui, sans-serif\">";
+    const std::string open =
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + num(f.width) + " " + num(f.height) +
+        "\" role=\"img\"" + attr("aria-label", o.title.empty() ? "plot" : o.title) + attr("width", f.width) +
+        attr("height", f.height) + " style=\"max-width:100%;height:auto\" font-family=\"system-ui, sans-serif\">";
     const std::string clip = rect_element(f.plot.grown(kClipSlack), "#ffffff");
     std::uint64_t hash = 14695981039346656037ULL;
     for (const std::string* part : {&open, &clip, &under, &data, &over}) hash = fnv1a(hash, *part);
@@ -767,7 +781,8 @@ std::vector<Path> series_runs(const Series& s, const PlotOptions& o, bool step) 
     const std::size_t n = std::min(s.x.size(), s.y.size());
     const auto is_usable = [&](std::size_t i) { return usable(s.x[i], o.x.log) && usable(s.y[i], o.y.log); };
     std::vector<Path> paths;
-    for (const IndexRun& run : usable_runs(n, is_usable, s.x, o.x.log, step)) paths.push_back(run_path(run, s.x, s.y, step));
+    for (const IndexRun& run : usable_runs(n, is_usable, s.x, o.x.log, step))
+        paths.push_back(run_path(run, s.x, s.y, step));
     return paths;
 }
 
@@ -867,8 +882,9 @@ Bins bin_values(const std::vector<double>& values, int bins, const Axis& axis) {
     return out;
 }
 
-/// The histogram's bars from the bottom to their counts, one px apart when wide enough.
-std::string bars_svg(const Bins& bins, const Frame& f, const Rect& cut) {
+/// The histogram's bars from the bottom to their counts, one px apart when wide
+/// enough, cut to the plot area (not beyond: a bar stops at the axis line).
+std::string bars_svg(const Bins& bins, const Frame& f) {
     std::string out;
     for (std::size_t i = 0; i < bins.counts.size(); ++i) {
         if (bins.counts[i] == 0.0) continue;
@@ -877,7 +893,7 @@ std::string bars_svg(const Bins& bins, const Frame& f, const Rect& cut) {
             left += 0.5;
             right -= 0.5;
         }
-        if (const auto bar = cut_rect({left, f.y.to_px(bins.counts[i])}, {right, f.y.to_px(0.0)}, cut))
+        if (const auto bar = cut_rect({left, f.y.to_px(bins.counts[i])}, {right, f.y.to_px(0.0)}, f.plot))
             out += rect_element(*bar, palette(0));
     }
     return out;
@@ -924,8 +940,7 @@ std::string tick_label(double value) {
     const double magnitude = std::fabs(value);
     if (magnitude < 1e-4 || magnitude >= 1e6) return scientific_label(value);
     std::array<char, 64> buffer{};
-    char* end =
-        std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::general, 12).ptr;
+    char* end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::general, 12).ptr;
     return std::string(buffer.data(), end);
 }
 
@@ -933,17 +948,22 @@ std::string line_plot(const PlotOptions& options, const std::vector<Series>& lin
                       bool step) {
     std::vector<std::vector<Path>> line_runs, band_shapes;
     Range x_range, y_range;
-    for (const Series& s : lines) add_to_ranges(line_runs.emplace_back(series_runs(s, options, step)), options, x_range, y_range);
-    for (const Band& b : bands) add_to_ranges(band_shapes.emplace_back(band_polygons(b, options, step)), options, x_range, y_range);
+    for (const Series& s : lines) {
+        line_runs.push_back(series_runs(s, options, step));
+        add_to_ranges(line_runs.back(), options, x_range, y_range);
+    }
+    for (const Band& b : bands) {
+        band_shapes.push_back(band_polygons(b, options, step));
+        add_to_ranges(band_shapes.back(), options, x_range, y_range);
+    }
 
     std::vector<LegendEntry> legend;
     for (std::size_t i = 0; i < std::max(lines.size(), bands.size()); ++i) {
-        if (i < lines.size())
-            legend.push_back({lines[i].name.empty() ? "series " + std::to_string(i + 1) : lines[i].name, palette(i), Swatch::line});
+        if (i < lines.size()) legend.push_back({entry_name(lines[i].name, i), palette(i), Swatch::line});
         if (i < bands.size() && !bands[i].name.empty()) legend.push_back({bands[i].name, palette(i), Swatch::band});
     }
     const Block head = header(options.title, legend, canvas_width(options));
-    const Frame f = make_frame(options, head.height + 8.0, y_range, kNoMinExponent, x_range);
+    const Frame f = make_frame(options, head.height + kHeaderGap, y_range, kNoMinExponent, x_range);
 
     const Rect cut = f.plot.grown(kCutSlack);
     std::string data;
@@ -972,10 +992,9 @@ std::string histogram(const PlotOptions& options, const std::vector<double>& val
 
     const Block head = header(o.title, {}, canvas_width(o));
     const double label_room = has_marker && !marker_label.empty() ? kMarkerLabelHeight : 0.0;
-    const Frame f = make_frame(o, head.height + label_room + 8.0, y_range, 0, x_range);
+    const Frame f = make_frame(o, head.height + label_room + kHeaderGap, y_range, 0, x_range);
 
-    const Rect cut = f.plot.grown(kCutSlack);
-    std::string data = bars_svg(counted, f, cut);
+    std::string data = bars_svg(counted, f);
     std::string over = axes_svg(f, o) + head.svg;
     if (has_marker) {
         const double x = f.x.to_px(*marker);
@@ -1004,11 +1023,10 @@ std::string bar_chart(const PlotOptions& options, const std::vector<std::string>
 
     std::vector<LegendEntry> legend;
     for (std::size_t g = 0; g < groups.size(); ++g)
-        legend.push_back({groups[g].name.empty() ? "series " + std::to_string(g + 1) : groups[g].name, palette(g), Swatch::bar});
+        legend.push_back({entry_name(groups[g].name, g), palette(g), Swatch::bar});
     const Block head = header(options.title, legend, canvas_width(options));
-    const Frame f = make_frame(options, head.height + 8.0, y_range, kNoMinExponent, std::nullopt);
+    const Frame f = make_frame(options, head.height + kHeaderGap, y_range, kNoMinExponent, std::nullopt);
 
-    const Rect cut = f.plot.grown(kCutSlack);
     const double slot = (f.plot.right - f.plot.left) / static_cast<double>(std::max<std::size_t>(categories.size(), 1));
     const double bar_width = 0.8 * slot / static_cast<double>(std::max<std::size_t>(groups.size(), 1));
     const double gap = bar_width > 8.0 ? 1.0 : 0.0;
@@ -1019,7 +1037,8 @@ std::string bar_chart(const PlotOptions& options, const std::vector<std::string>
             const auto v = value_at(groups[g], c);
             if (!v) continue;
             const double left = slot_left + 0.1 * slot + bar_width * static_cast<double>(g);
-            if (const auto bar = cut_rect({left + gap, f.y.to_px(*v)}, {left + bar_width - gap, f.y.to_px(0.0)}, cut))
+            const Point top{left + gap, f.y.to_px(*v)}, bottom{left + bar_width - gap, f.y.to_px(0.0)};
+            if (const auto bar = cut_rect(top, bottom, f.plot))  // bars stop at the axis line
                 data += rect_element(*bar, palette(g));
         }
         labels += category_label_svg(categories[c], slot_left + 0.5 * slot, slot, f);

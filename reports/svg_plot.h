@@ -59,8 +59,8 @@ struct PlotOptions {
 /// skipped), for exceedance curves; it applies to the bands too. A legend of the
 /// lines and the named bands is shown when it has more than one entry; a line with
 /// an empty name is listed as "series N". An isolated point is drawn as a dot.
-std::string line_plot(const PlotOptions& options, const std::vector<Series>& lines,
-                      const std::vector<Band>& bands = {}, bool step = false);
+std::string line_plot(const PlotOptions& options, const std::vector<Series>& lines, const std::vector<Band>& bands = {},
+                      bool step = false);
 
 /// A histogram of the usable values in `bins` equal bins (clamped to 1–1000; equal
 /// in log10 on a log x axis) spanning the axis's fixed bounds, or else the values'

@@ -2,9 +2,8 @@
 // well-formed (a small stack-based checker below), deterministic, self-contained,
 // finite two-decimal numbers, escaped text, clipped and skipped data, empty data.
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cctype>
 #include <cmath>
 #include <limits>
@@ -129,7 +128,8 @@ std::vector<std::pair<double, double>> parse_points(const std::string& value) {
         const std::size_t comma = value.find(',', at);
         std::size_t end = value.find(' ', comma);
         if (end == std::string::npos) end = value.size();
-        points.emplace_back(std::stod(value.substr(at, comma - at)), std::stod(value.substr(comma + 1, end - comma - 1)));
+        points.emplace_back(std::stod(value.substr(at, comma - at)),
+                            std::stod(value.substr(comma + 1, end - comma - 1)));
         at = end + 1;
     }
     return points;
@@ -190,7 +190,8 @@ void check_plot(const std::string& svg) {
         }
     for (const std::string& value : attribute_values(svg, "points"))
         for (const auto& [x, y] : parse_points(value)) CHECK((std::isfinite(x) && std::isfinite(y)));
-    const std::regex points_format(R"(-?[0-9]+(\.[0-9]{1,2})?,-?[0-9]+(\.[0-9]{1,2})?( -?[0-9]+(\.[0-9]{1,2})?,-?[0-9]+(\.[0-9]{1,2})?)*)");
+    const std::regex points_format(
+        R"(-?[0-9]+(\.[0-9]{1,2})?,-?[0-9]+(\.[0-9]{1,2})?( -?[0-9]+(\.[0-9]{1,2})?,-?[0-9]+(\.[0-9]{1,2})?)*)");
     for (const std::string& value : attribute_values(svg, "points")) CHECK(std::regex_match(value, points_format));
 
     // Style: readable fonts, visible strokes.
@@ -266,8 +267,10 @@ TEST_CASE("nice_ticks: 4 to 8 evenly spaced 1-2-5 ticks covering any range", "[s
                 REQUIRE(ticks.size() <= 8);
                 const double step = ticks[1] - ticks[0];
                 const double mantissa = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
-                CHECK((std::fabs(mantissa - 1) < 1e-6 || std::fabs(mantissa - 2) < 1e-6 || std::fabs(mantissa - 5) < 1e-6));
-                for (std::size_t i = 1; i < ticks.size(); ++i) CHECK(ticks[i] - ticks[i - 1] == Approx(step).epsilon(1e-6));
+                CHECK((std::fabs(mantissa - 1) < 1e-6 || std::fabs(mantissa - 2) < 1e-6 ||
+                       std::fabs(mantissa - 5) < 1e-6));
+                for (std::size_t i = 1; i < ticks.size(); ++i)
+                    CHECK(ticks[i] - ticks[i - 1] == Approx(step).epsilon(1e-6));
                 CHECK(ticks.front() <= lo + 1e-9 * step);
                 CHECK(ticks.front() > lo - step);
                 CHECK(ticks.back() >= hi - 1e-9 * step);
@@ -276,8 +279,7 @@ TEST_CASE("nice_ticks: 4 to 8 evenly spaced 1-2-5 ticks covering any range", "[s
 }
 
 TEST_CASE("log_ticks: the decades covering the range", "[svg_plot]") {
-    CHECK(isbs::log_ticks(1e-9, 1.0) ==
-          std::vector<double>{1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1});
+    CHECK(isbs::log_ticks(1e-9, 1.0) == std::vector<double>{1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1});
     CHECK(isbs::log_ticks(2e-7, 0.3) == std::vector<double>{1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1});
     CHECK(isbs::log_ticks(0.3, 2e-7) == isbs::log_ticks(2e-7, 0.3));
     CHECK(isbs::log_ticks(10.0, 10.0) == std::vector<double>{1, 10, 100});
@@ -350,8 +352,7 @@ TEST_CASE("Texts are escaped for XML", "[svg_plot]") {
 }
 
 TEST_CASE("Non-finite points break a line", "[svg_plot]") {
-    const std::string svg =
-        isbs::line_plot(options(), {{"s", {0, 1, 2, 3, 4, 5, 6}, {1, 2, kNaN, 4, 5, kInf, 3}}});
+    const std::string svg = isbs::line_plot(options(), {{"s", {0, 1, 2, 3, 4, 5, 6}, {1, 2, kNaN, 4, 5, kInf, 3}}});
     check_plot(svg);
     const auto lines = polylines(svg);
     REQUIRE(lines.size() == 2);
@@ -365,8 +366,8 @@ TEST_CASE("Non-finite points break a line", "[svg_plot]") {
 }
 
 TEST_CASE("Points <= 0 are skipped on a log axis", "[svg_plot]") {
-    const std::string svg = isbs::line_plot(options("log", {"x"}, {"y", true}),
-                                            {{"s", {0, 1, 2, 3, 4, 5}, {1, 0.1, 0, 0.01, -1, 0.001}}});
+    const std::string svg =
+        isbs::line_plot(options("log", {"x"}, {"y", true}), {{"s", {0, 1, 2, 3, 4, 5}, {1, 0.1, 0, 0.01, -1, 0.001}}});
     check_plot(svg);
     CHECK(polylines(svg).size() == 1);
     CHECK(count(svg, "<circle") == 2);
@@ -405,8 +406,8 @@ TEST_CASE("Data outside fixed bounds is clipped, and coordinates stay near the p
     wild.x.push_back(1e308);
     wild.y.push_back(0.5);
     const Band band{{-100, 0, 5, 100}, {-1e300, 0.2, 0.3, -5}, {1e300, 0.8, 0.7, 5}, "band"};
-    const std::string svg = isbs::line_plot(options("clipped", {"x", false, 0.0, 10.0}, {"y", false, 0.0, 1.0}),
-                                            {wild}, {band});
+    const std::string svg =
+        isbs::line_plot(options("clipped", {"x", false, 0.0, 10.0}, {"y", false, 0.0, 1.0}), {wild}, {band});
     check_plot(svg);
     CHECK(svg.find("<g clip-path=\"url(#") != std::string::npos);
     CHECK(svg.size() < 20000);
@@ -428,8 +429,8 @@ TEST_CASE("Data outside fixed bounds is clipped, and coordinates stay near the p
 
 TEST_CASE("A band reaches the bottom where its low is 0 on a log axis", "[svg_plot]") {
     const Band band{{1, 2, 3}, {0.1, 0.0, 0.001}, {1, 0.5, 0.01}, ""};
-    const std::string svg = isbs::line_plot(options("band", {"x"}, {"P", true}), {{"P", {1, 2, 3}, {0.5, 0.2, 0.005}}},
-                                            {band}, true);
+    const std::string svg =
+        isbs::line_plot(options("band", {"x"}, {"P", true}), {{"P", {1, 2, 3}, {0.5, 0.2, 0.005}}}, {band}, true);
     check_plot(svg);
     REQUIRE(count(svg, "<polygon") == 1);
     double lowest = 0.0;
@@ -487,14 +488,15 @@ TEST_CASE("Odd sizes and bin counts do not break a plot", "[svg_plot]") {
 TEST_CASE("Histogram: counted bins with integer count ticks", "[svg_plot]") {
     std::vector<double> values;
     for (int i = 0; i < 10; ++i) values.push_back(i + 0.5);
-    values.push_back(20.0);   // outside the fixed bounds: not counted
+    values.push_back(20.0);  // outside the fixed bounds: not counted
     values.push_back(-5.0);
     values.push_back(kNaN);  // skipped
     const std::string svg = isbs::histogram(options("h", {"x", false, 0.0, 10.0}, {}), values, 10);
     check_plot(svg);
     CHECK(count(svg, "fill=\"#0072B2\"") == 10);
     std::set<std::string> heights;
-    for (std::size_t at = svg.find("fill=\"#0072B2\""); at != std::string::npos; at = svg.find("fill=\"#0072B2\"", at + 1)) {
+    for (std::size_t at = svg.find("fill=\"#0072B2\""); at != std::string::npos;
+         at = svg.find("fill=\"#0072B2\"", at + 1)) {
         const std::size_t start = svg.rfind("<rect", at);
         heights.insert(attribute_values(svg.substr(start, at - start), "height").at(0));
     }
@@ -521,8 +523,7 @@ TEST_CASE("Histogram: the marker is drawn, labelled and kept in view", "[svg_plo
 }
 
 TEST_CASE("Bar chart: one bar per group and category, gaps for missing values", "[svg_plot]") {
-    const std::string svg = isbs::bar_chart(options(), {"a", "b", "c"},
-                                            {{"g1", {}, {1, 2, 3}}, {"g2", {}, {1, kNaN}}});
+    const std::string svg = isbs::bar_chart(options(), {"a", "b", "c"}, {{"g1", {}, {1, 2, 3}}, {"g2", {}, {1, kNaN}}});
     check_plot(svg);
     CHECK(count(svg, "fill=\"#0072B2\"") == 3 + 1);  // bars and the legend swatch
     CHECK(count(svg, "fill=\"#D55E00\"") == 1 + 1);
@@ -554,15 +555,15 @@ TEST_CASE("Line plot: a legend only with more than one entry", "[svg_plot]") {
 }
 
 TEST_CASE("Axes: log decades labelled, minor ticks unlabelled, fixed linear bounds kept", "[svg_plot]") {
-    const std::string svg =
-        isbs::line_plot(options("log", {"d"}, {"P", true}), {{"P", {0, 1, 2}, {1, 1e-3, 2e-6}}});
+    const std::string svg = isbs::line_plot(options("log", {"d"}, {"P", true}), {{"P", {0, 1, 2}, {1, 1e-3, 2e-6}}});
     check_plot(svg);
     for (const char* label : {">1e-6<", ">1e-5<", ">1e-4<", ">1e-3<", ">1e-2<", ">1e-1<", ">1<"})
         CHECK(svg.find(label) != std::string::npos);
     // 6 decades with 8 minor ticks each, plus the x axis's majors: more tick lines than labels.
     CHECK(count(svg, "<line") > 7 + 6 * 8);
-    const std::string fixed = isbs::line_plot(options("slip", {"t"}, {"slip", false, -0.05, 1.0}),
-                                              {{"slip", {0, 1, 2}, {0.1, 0.2, 0.15}}});
-    for (const char* label : {">0<", ">0.2<", ">0.4<", ">0.6<", ">0.8<", ">1<"}) CHECK(fixed.find(label) != std::string::npos);
+    const std::string fixed =
+        isbs::line_plot(options("slip", {"t"}, {"slip", false, -0.05, 1.0}), {{"slip", {0, 1, 2}, {0.1, 0.2, 0.15}}});
+    for (const char* label : {">0<", ">0.2<", ">0.4<", ">0.6<", ">0.8<", ">1<"})
+        CHECK(fixed.find(label) != std::string::npos);
     CHECK(fixed.find(">-0.2<") == std::string::npos);
 }
