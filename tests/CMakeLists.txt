@@ -26,8 +26,10 @@ add_executable(isbs_tests
   test_redundancy.cpp
   test_reference_scenarios.cpp
   test_report.cpp
+  test_risk.cpp
   test_scenarios.cpp
-  test_sizing.cpp)
+  test_sizing.cpp
+  test_svg_plot.cpp)
 target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core
                       isbs_compile_options)
 target_compile_definitions(isbs_tests PRIVATE

@@ -427,6 +427,30 @@ TEST_CASE("Data outside fixed bounds is clipped, and coordinates stay near the p
     CHECK(svg.find(">12</text>") == std::string::npos);
 }
 
+TEST_CASE("Bars stop at the edges of the plot area", "[svg_plot]") {
+    const auto check_bars_inside = [](const std::string& svg, const char* fill, std::size_t bars) {
+        check_plot(svg);
+        const ClipRect clip = clip_rect(svg);  // the plot area grown by 2 px
+        std::size_t seen = 0;
+        for (std::size_t at = svg.find("<rect", svg.find("</clipPath>")); at != std::string::npos;
+             at = svg.find("<rect", at + 1)) {
+            const std::string rect = svg.substr(at, svg.find("/>", at) - at);
+            if (attribute_values(rect, "fill").at(0) != fill || !attribute_values(rect, "fill-opacity").empty())
+                continue;
+            const double y = std::stod(attribute_values(rect, "y").at(0));
+            if (y < clip.top) continue;  // a legend swatch
+            ++seen;
+            CHECK(y >= clip.top + 2.0 - 0.01);
+            CHECK(y + std::stod(attribute_values(rect, "height").at(0)) <= clip.bottom - 2.0 + 0.01);
+        }
+        CHECK(seen == bars);
+    };
+    // Log bars reach down to the axis, not past it; counts above a fixed maximum stop at the top.
+    check_bars_inside(isbs::bar_chart(options("log", {"c"}, {"p", true}), {"a", "b"}, {{"g", {}, {2e-6, 1e-2}}}),
+                      "#0072B2", 2);
+    check_bars_inside(isbs::histogram(options("h", {"x"}, {"n", false, 0.0, 2.0}), {1, 1, 1, 1, 2}, 2), "#0072B2", 2);
+}
+
 TEST_CASE("A band reaches the bottom where its low is 0 on a log axis", "[svg_plot]") {
     const Band band{{1, 2, 3}, {0.1, 0.0, 0.001}, {1, 0.5, 0.01}, ""};
     const std::string svg =
