@@ -10,8 +10,10 @@ add_library(isbs_campaigns
   record_reader.cpp
   run_record.cpp
   sampler.cpp
+  shard.cpp
   strata.cpp)
 add_library(isbs::campaigns ALIAS isbs_campaigns)
 target_include_directories(isbs_campaigns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isbs_campaigns PUBLIC isbs::faults isbs_compile_options tomlplusplus::tomlplusplus
+                      nlohmann_json::nlohmann_json
                       PRIVATE OpenMP::OpenMP_CXX)

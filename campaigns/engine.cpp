@@ -73,18 +73,21 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const auto strata_count = static_cast<long>(context.strata.size());
     const auto configurations = static_cast<int>(campaign.configurations.size());
     const std::size_t length = context.codec.length();
+    const long begin = options.run_begin;
+    const long end = options.run_end < 0 ? campaign.runs : options.run_end;
     const long block = options.block_runs > 0 ? options.block_runs : std::max(64L, (campaign.runs + 9) / 10);
-    const long items_total = strata_count * campaign.runs;
+    const long items_total = strata_count * (end - begin);
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
     // Which items a previous (interrupted) attempt already finished.
-    std::vector<char> finished(static_cast<std::size_t>(items_total), 0);
+    std::vector<char> finished(static_cast<std::size_t>(strata_count * campaign.runs), 0);
     std::atomic<long> items_done{0}, overruns{0};
     {
         RunRecord scratch;
         std::vector<double> slot(length);
-        for (long item = 0; item < items_total; ++item) {
+        for (long item = 0; item < strata_count * campaign.runs; ++item) {
+            if (item % campaign.runs < begin || item % campaign.runs >= end) continue;
             bool all = true;
             for (int c = 0; c < configurations && all; ++c) {
                 checkpoint.read(static_cast<std::size_t>(item) * static_cast<std::size_t>(configurations) +
@@ -101,8 +104,9 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     EngineResult result;
     std::exception_ptr failure;
     std::mutex failure_mutex;
-    for (long first = 0; first < campaign.runs; first += block) {
-        const long last = std::min(first + block, campaign.runs);
+    result.runs_done = begin;
+    for (long first = begin; first < end; first += block) {
+        const long last = std::min(first + block, end);
         const long block_items = strata_count * (last - first);
         std::atomic<long> next{0};
 #pragma omp parallel num_threads(options.threads)
@@ -144,7 +148,7 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
             break;
         }
         result.runs_done = last;
-        if (last < campaign.runs && options.stop_after_block && options.stop_after_block(last)) {
+        if (last < end && options.stop_after_block && options.stop_after_block(last)) {
             result.stopped_early = true;
             break;
         }

@@ -33,10 +33,14 @@ struct EngineOptions {
     /// Called after each block with the runs per stratum done so far; true stops the campaign there.
     std::function<bool(long runs_done)> stop_after_block;
     long block_runs = 0;   ///< runs per block; 0: about a tenth of the campaign, at least 64
+    /// The runs of every stratum and configuration to do: [run_begin, run_end) (a shard);
+    /// run_end < 0 means campaign.runs.
+    long run_begin = 0;
+    long run_end = -1;
 };
 
 struct EngineResult {
-    long runs_done = 0;    ///< per stratum (and configuration): the outputs cover runs [0, runs_done)
+    long runs_done = 0;    ///< per stratum (and configuration): runs [run_begin, runs_done) are done
     bool interrupted = false;
     bool stopped_early = false;
     double wall_time_s = 0;

@@ -4,6 +4,8 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
 add_executable(isbs
   main.cpp
+  campaign_outputs.cpp
+  command_merge.cpp
   command_bench.cpp
   command_catalogues.cpp
   command_params.cpp

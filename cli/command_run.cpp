@@ -10,18 +10,17 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "atomic_file.h"
 #include "campaign_file.h"
-#include "campaign_statistics.h"
+#include "campaign_outputs.h"
 #include "commands.h"
 #include "engine.h"
-#include "html_report.h"
+#include "input_error.h"
 #include "progress.h"
-#include "runs_csv.h"
-#include "summary_json.h"
-#include "version.h"
+#include "shard.h"
 
 namespace isbs::cli {
 namespace {
@@ -33,40 +32,24 @@ extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 struct RunOptions {
     std::string file;
     std::string out;
+    std::string shard;
     int threads = 0;
     bool resume = false;
 };
 
-std::string utc_now() {
-    const std::time_t now = std::time(nullptr);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    return text;
-}
-
-std::string host_name() {
-    char name[256] = {};
-    return ::gethostname(name, sizeof name - 1) == 0 ? std::string(name) : std::string("unknown");
-}
-
-void print_summary(const Campaign& campaign, const CampaignStatistics& s, const std::string& out) {
-    for (const auto& c : s.configurations)
-        std::cout << configuration_info(c.configuration).id << ": " << c.runs << " runs, P(overrun) "
-                  << c.overrun.probability << " [" << c.overrun.ci_low << ", " << c.overrun.ci_high << "], stop p99 "
-                  << c.stop_distance_m.p99 << " m, " << c.numerical_failures << " numerical failures\n";
-    for (const auto& r : s.criteria)
-        std::cout << (r.holds ? "PASS " : "FAIL ") << r.criterion->name << " ["
-                  << configuration_info(r.configuration).id << "]: " << r.criterion->metric << " = " << r.value
-                  << (r.bound ? " (bound " + format_number(*r.bound) + ")" : "")
-                  << (r.criterion->max ? " <= " + format_number(*r.criterion->max) : "")
-                  << (r.criterion->min ? " >= " + format_number(*r.criterion->min) : "") << '\n';
-    std::cout << "campaign " << campaign.name << ": " << (s.all_criteria_hold ? "all criteria hold" : "CRITERIA FAIL")
-              << "; report: " << out << "/report.html\n";
-}
-
 int run_run(const RunOptions& options) {
     const Campaign campaign = load_campaign(options.file);
-    const std::string out = options.out.empty() ? "out/" + campaign.name : options.out;
+    std::optional<ShardManifest> shard;
+    if (!options.shard.empty()) {
+        shard = shard_manifest(campaign, parse_shard(options.shard));
+        if (campaign.target_half_width || campaign.max_wall_time_s)
+            throw InputError({campaign.file, 0, "--shard"},
+                             "a campaign with a stopping rule cannot be sharded (each shard would stop elsewhere)");
+    }
+    const std::string out = !options.out.empty() ? options.out
+                            : shard ? "out/" + campaign.name + "/shard-" + std::to_string(shard->shard.index) + "-of-" +
+                                          std::to_string(shard->shard.count)
+                                    : "out/" + campaign.name;
     const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::filesystem::create_directories(out);
 
@@ -76,12 +59,17 @@ int run_run(const RunOptions& options) {
     const std::string checkpoint_path = out + "/checkpoint.bin";
     Checkpoint checkpoint(checkpoint_path, campaign.file_hash, codec.length(), slots, options.resume);
 
-    const long items_total = static_cast<long>(strata.size()) * campaign.runs;
+    const long items_total =
+        static_cast<long>(strata.size()) * (shard ? shard->run_end - shard->run_begin : campaign.runs);
     ProgressReporter progress(items_total);
     EngineOptions engine;
     engine.threads = threads;
     engine.interrupt = &g_interrupted;
     engine.progress = [&](const EngineProgress& p) { progress.update(p); };
+    if (shard) {
+        engine.run_begin = shard->run_begin;
+        engine.run_end = shard->run_end;
+    }
     const auto started = std::chrono::steady_clock::now();
     engine.stop_after_block = [&](long runs_done) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -104,22 +92,21 @@ int run_run(const RunOptions& options) {
     }
     progress.finish(result.wall_time_s);
 
-    const CampaignStatistics statistics = campaign_statistics(campaign, checkpoint, result.runs_done);
-    Provenance provenance{ISBS_VERSION, ISBS_GIT_COMMIT, "g++ " __VERSION__, host_name(), started_utc, threads,
-                          result.wall_time_s, result.stopped_early};
-    {
-        AtomicFile csv(out + "/runs.csv");
-        write_runs_csv(csv.stream(), campaign, checkpoint, result.runs_done);
-        csv.commit();
-        AtomicFile summary(out + "/summary.json");
-        summary.stream() << summary_json(campaign, statistics, provenance).dump(2) << '\n';
-        summary.commit();
+    // A shard keeps its records and says which runs they are; `isbs merge` makes the outputs.
+    if (shard) {
+        std::filesystem::rename(checkpoint_path, out + "/records.bin");
+        AtomicFile file(out + "/shard.json");
+        file.stream() << manifest_json(*shard);
+        file.commit();
+        std::cout << "shard " << shard->shard.index << "/" << shard->shard.count << " of " << campaign.name << ": runs "
+                  << shard->run_begin << "-" << shard->run_end - 1 << " in " << out << "\n";
+        return 0;
     }
-    write_report_files(out, campaign, checkpoint, statistics, provenance);
+    const Provenance provenance = make_provenance(threads, started_utc, result.wall_time_s, result.stopped_early);
+    const int code = write_campaign_outputs(out, campaign, checkpoint, result.runs_done, provenance);
     // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
     std::filesystem::rename(checkpoint_path, out + "/records.bin");
-    print_summary(campaign, statistics, out);
-    return statistics.all_criteria_hold ? 0 : 1;
+    return code;
 }
 
 }  // namespace
@@ -130,6 +117,9 @@ Command add_run(CLI::App& app) {
     app.add_option("--out", options->out, "output folder (default: out/<campaign name>/)");
     app.add_option("--threads", options->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
     app.add_flag("--resume", options->resume, "continue an interrupted campaign from its checkpoint");
+    app.add_option("--shard", options->shard,
+                   "run only shard K of N (K = 1 … N: runs floor((K-1) runs/N) … floor(K runs/N) - 1); "
+                   "combine the shards with `isbs merge`");
     return [options] { return run_run(*options); };
 }
 

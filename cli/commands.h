@@ -19,5 +19,6 @@ Command add_configs(CLI::App& app);
 Command add_run(CLI::App& app);
 Command add_replay(CLI::App& app);
 Command add_report(CLI::App& app);
+Command add_merge(CLI::App& app);
 
 }  // namespace isbs::cli

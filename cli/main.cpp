@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     add("run", "run a campaign: thousands of landings with faults; writes runs.csv and summary.json",
         isbs::cli::add_run);
     add("replay", "re-run one run of a campaign alone", isbs::cli::add_replay);
+    add("merge", "merge the shards of a campaign (isbs run --shard K/N) into its outputs", isbs::cli::add_merge);
     add("report", "rebuild report.html and junit.xml of a finished campaign from its records", isbs::cli::add_report);
     add("params", "print the parameter table: key, unit, default, allowed range, doc", isbs::cli::add_params);
     add("size", "size pump and accumulator by the paper's method and check the scenario", isbs::cli::add_size);

@@ -28,6 +28,7 @@ add_executable(isbs_tests
   test_report.cpp
   test_risk.cpp
   test_scenarios.cpp
+  test_shards.cpp
   test_sizing.cpp
   test_svg_plot.cpp)
 target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core

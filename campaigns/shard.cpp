@@ -1,0 +1,88 @@
+#include "shard.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include <nlohmann/json.hpp>
+
+#include "input_error.h"
+#include "scenario.h"
+
+namespace isbs {
+namespace {
+
+int parse_positive(std::string_view text, std::string_view whole) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || value < 1)
+        throw InputError({"", 0, "--shard"}, "expected K/N with 1 <= K <= N, got '" + std::string(whole) + "'");
+    return value;
+}
+
+std::string range_text(long begin, long end) {
+    return "runs " + std::to_string(begin) + "-" + std::to_string(end - 1);
+}
+
+}  // namespace
+
+ShardSpec parse_shard(std::string_view text) {
+    const auto slash = text.find('/');
+    if (slash == std::string_view::npos)
+        throw InputError({"", 0, "--shard"}, "expected K/N with 1 <= K <= N, got '" + std::string(text) + "'");
+    ShardSpec shard{parse_positive(text.substr(0, slash), text), parse_positive(text.substr(slash + 1), text)};
+    if (shard.index > shard.count)
+        throw InputError({"", 0, "--shard"}, "expected K/N with 1 <= K <= N, got '" + std::string(text) + "'");
+    return shard;
+}
+
+ShardManifest shard_manifest(const Campaign& campaign, ShardSpec shard) {
+    const auto bound = [&](int k) { return static_cast<long>(static_cast<long long>(k) * campaign.runs / shard.count); };
+    return {campaign.file, campaign.file_hash, shard, bound(shard.index - 1), bound(shard.index)};
+}
+
+std::string manifest_json(const ShardManifest& m) {
+    nlohmann::ordered_json j{{"schema", "isbs.shard/1"},   {"campaign_file", m.campaign_file},
+                             {"campaign_hash", m.campaign_hash}, {"shard", m.shard.index},
+                             {"shards", m.shard.count},    {"run_begin", m.run_begin},
+                             {"run_end", m.run_end}};
+    return j.dump(2) + "\n";
+}
+
+ShardManifest read_manifest(const std::string& path) {
+    try {
+        const nlohmann::json j = nlohmann::json::parse(read_input_file(path));
+        if (j.at("schema") != "isbs.shard/1") throw InputError({path, 0, "schema"}, "not an isbs shard manifest");
+        return {j.at("campaign_file"), j.at("campaign_hash"), {j.at("shard"), j.at("shards")}, j.at("run_begin"),
+                j.at("run_end")};
+    } catch (const nlohmann::json::exception& error) {
+        throw InputError({path, 0, ""}, std::string("not an isbs shard manifest: ") + error.what());
+    }
+}
+
+void check_shard_cover(const Campaign& campaign, const std::vector<std::pair<std::string, ShardManifest>>& shards) {
+    for (const auto& [dir, m] : shards)
+        if (m.campaign_hash != campaign.file_hash)
+            throw InputError({dir, 0, ""}, "a foreign shard: it belongs to campaign file " + m.campaign_file +
+                                               " (hash " + m.campaign_hash + "), not " + campaign.file + " (hash " +
+                                               campaign.file_hash + ")");
+    std::vector<std::pair<std::string, ShardManifest>> sorted = shards;
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const auto& a, const auto& b) { return a.second.run_begin < b.second.run_begin; });
+    long covered = 0;
+    std::string previous;
+    for (const auto& [dir, m] : sorted) {
+        if (m.run_begin < covered)
+            throw InputError({dir, 0, ""}, "a duplicate shard: its " + range_text(m.run_begin, m.run_end) +
+                                               " are also in " + previous);
+        if (m.run_begin > covered)
+            throw InputError({"", 0, "merge"}, "a missing shard: " + range_text(covered, m.run_begin) +
+                                                   " are in none of the folders given");
+        covered = m.run_end;
+        previous = dir;
+    }
+    if (covered < campaign.runs)
+        throw InputError({"", 0, "merge"}, "a missing shard: " + range_text(covered, campaign.runs) +
+                                               " are in none of the folders given");
+}
+
+}  // namespace isbs

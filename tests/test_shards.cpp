@@ -1,0 +1,78 @@
+// Shards for batch schedulers: merged shards give the same bytes as one process
+// (outside provenance), and merge refuses missing, duplicated and foreign shards.
+
+#include <catch2/catch.hpp>
+
+#include <regex>
+
+#include "campaign_test_support.h"
+
+using isbs::test::read_text;
+using isbs::test::run_isbs;
+using isbs::test::test_campaign;
+
+namespace {
+
+std::string without_provenance(std::string text) {
+    return std::regex_replace(text, std::regex("\"provenance\": \\{[^}]*\\}"), "");
+}
+
+std::string report_without_provenance(const std::string& html) { return html.substr(0, html.find("id=provenance")); }
+
+void check_merge_equals_single(const std::string& campaign, int shards) {
+    const std::string dir = isbs::test::make_temp_dir();
+    REQUIRE(run_isbs("run " + test_campaign(campaign) + " --out whole", dir).exit_code == 0);
+    std::string folders;
+    for (int k = 1; k <= shards; ++k) {
+        const std::string shard = std::to_string(k) + "/" + std::to_string(shards);
+        REQUIRE(run_isbs("run " + test_campaign(campaign) + " --shard " + shard + " --out s" + std::to_string(k) +
+                             " --threads 1",
+                         dir)
+                    .exit_code == 0);
+        CHECK_THAT(read_text(dir + "/s" + std::to_string(k) + "/shard.json"), Catch::Contains("\"shard\": " + std::to_string(k)));
+        folders += " s" + std::to_string(k);
+    }
+    REQUIRE(run_isbs("merge" + folders + " --out merged", dir).exit_code == 0);
+    CHECK(read_text(dir + "/merged/runs.csv") == read_text(dir + "/whole/runs.csv"));
+    CHECK(without_provenance(read_text(dir + "/merged/summary.json")) ==
+          without_provenance(read_text(dir + "/whole/summary.json")));
+    CHECK(read_text(dir + "/merged/junit.xml") == read_text(dir + "/whole/junit.xml"));
+    CHECK(report_without_provenance(read_text(dir + "/merged/report.html")) ==
+          report_without_provenance(read_text(dir + "/whole/report.html")));
+}
+
+}  // namespace
+
+TEST_CASE("two and three merged shards equal one process: monte-carlo", "[shards]") {
+    check_merge_equals_single("determinism.toml", 2);
+    check_merge_equals_single("determinism.toml", 3);
+}
+
+TEST_CASE("two and three merged shards equal one process: stratified", "[shards]") {
+    check_merge_equals_single("stratified.toml", 2);
+    check_merge_equals_single("stratified.toml", 3);
+}
+
+TEST_CASE("merge refuses a missing, a duplicated and a foreign shard, naming it", "[shards][errors]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    for (int k = 1; k <= 3; ++k)
+        REQUIRE(run_isbs("run " + test_campaign("determinism.toml") + " --shard " + std::to_string(k) + "/3 --out s" +
+                             std::to_string(k),
+                         dir)
+                    .exit_code == 0);
+    REQUIRE(run_isbs("run " + test_campaign("stratified.toml") + " --shard 1/1 --out other", dir).exit_code == 0);
+
+    const auto missing = run_isbs("merge s1 s3 --out m", dir);
+    CHECK(missing.exit_code == 2);
+    CHECK_THAT(missing.err, Catch::Contains("a missing shard: runs 16-31 are in none of the folders given"));
+    const auto duplicate = run_isbs("merge s1 s2 s3 s2 --out m", dir);
+    CHECK(duplicate.exit_code == 2);
+    CHECK_THAT(duplicate.err, Catch::Contains("s2: a duplicate shard: its runs 16-31 are also in s2"));
+    const auto foreign = run_isbs("merge s1 s2 s3 other --out m", dir);
+    CHECK(foreign.exit_code == 2);
+    CHECK_THAT(foreign.err, Catch::Contains("other: a foreign shard: it belongs to campaign file"));
+    CHECK(run_isbs("merge s1 --out m --campaign nowhere.toml", dir).exit_code == 2);
+    const auto bad_shard = run_isbs("run " + test_campaign("determinism.toml") + " --shard 4/3", dir);
+    CHECK(bad_shard.exit_code == 2);
+    CHECK_THAT(bad_shard.err, Catch::Contains("--shard: expected K/N with 1 <= K <= N, got '4/3'"));
+}
