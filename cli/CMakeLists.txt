@@ -20,3 +20,12 @@ add_executable(isbs
 target_include_directories(isbs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(isbs PRIVATE isbs::reports isbs::campaigns isbs::faults isbs::core isbs_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json
                       OpenMP::OpenMP_CXX)
+
+# MPI distribution of campaigns (mpirun -np N isbs run ...), built when Open MPI is found.
+find_package(MPI COMPONENTS CXX QUIET)
+option(ISBS_WITH_MPI "Build the MPI distribution of campaigns" ${MPI_CXX_FOUND})
+if(ISBS_WITH_MPI)
+  target_sources(isbs PRIVATE mpi_campaign.cpp)
+  target_link_libraries(isbs PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(isbs PRIVATE ISBS_WITH_MPI)
+endif()

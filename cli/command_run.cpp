@@ -21,6 +21,9 @@
 #include "input_error.h"
 #include "progress.h"
 #include "shard.h"
+#ifdef ISBS_WITH_MPI
+#include "mpi_campaign.h"
+#endif
 
 namespace isbs::cli {
 namespace {
@@ -51,6 +54,19 @@ int run_run(const RunOptions& options) {
                                           std::to_string(shard->shard.count)
                                     : "out/" + campaign.name;
     const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+#ifdef ISBS_WITH_MPI
+    const bool distributed = mpi_size() > 1;
+    if (distributed && (shard || campaign.target_half_width || campaign.max_wall_time_s))
+        throw InputError({campaign.file, 0, "mpirun"}, "under MPI a campaign takes no --shard and no stopping rule");
+    if (distributed && mpi_rank() != 0) {
+        // mpirun forwards Ctrl-C to every rank; rank 0 alone decides what stops.
+        std::signal(SIGINT, SIG_IGN);
+        std::signal(SIGTERM, SIG_IGN);
+        std::filesystem::create_directories(out + "/.ranks");
+        run_campaign_mpi(campaign, nullptr, out + "/.ranks", threads, nullptr);
+        return 0;
+    }
+#endif
     std::filesystem::create_directories(out);
 
     const auto strata = campaign_strata(campaign);
@@ -82,7 +98,14 @@ int run_run(const RunOptions& options) {
     g_interrupted.store(false);
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
+#ifdef ISBS_WITH_MPI
+    const EngineResult result = distributed ? run_campaign_mpi(campaign, &checkpoint, out + "/.ranks", threads,
+                                                               &g_interrupted)
+                                            : run_campaign(campaign, checkpoint, engine);
+    if (distributed) std::filesystem::remove_all(out + "/.ranks");
+#else
     const EngineResult result = run_campaign(campaign, checkpoint, engine);
+#endif
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (result.interrupted) {

@@ -131,7 +131,7 @@ inline constexpr double kAtanPoly[4] = {-0x1.55555555554edp-2, 0x1.99999997a1250
 inline constexpr double kSinMaxArgument = 1024.0;
 /// Below this, sin x = x (1 − x²/6 + …) rounds to x.
 inline constexpr double kSinTiny = 0x1p-26;
-/// Up to these k = 0 and k = 1 (π/4 and 3π/4, rounded).
+/// Below these (π/4 and 3π/4, rounded) k = 0 and k = 1.
 inline constexpr double kPiOver4 = 0x1.921fb54442d18p-1;
 inline constexpr double k3PiOver4 = 0x1.2d97c7f3321d2p+1;
 /// π/2 = kPiOver2 + kPiOver2Tail + O(2^-108), for k = 1.

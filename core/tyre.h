@@ -10,7 +10,7 @@
 namespace isbs {
 
 /// μ(s) = D sin(C atan(B s − E (B s − atan(B s)))), with the portable atan and sin
-/// of elementary.h (same bits on every machine, and faster than the C library's).
+/// of elementary.h (the same bits on every machine, whatever its C library).
 inline double magic_formula(const TyreRunway& c, double slip) {
     const double bs = c.B * slip;
     return c.D * elementary::sin(c.C * elementary::atan(bs - c.E * (bs - elementary::atan(bs))));

@@ -9,6 +9,7 @@ packages=(
   catch2 libbenchmark-dev
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev
   librandom123-dev
+  openmpi-bin libopenmpi-dev   # mpirun -np N isbs run …
   chromium        # renders report.html in the tests
   time            # /usr/bin/time for bench/memory.sh
 )

@@ -52,3 +52,11 @@ add_test(NAME smoke-campaign
 add_test(NAME report-renders-in-chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:isbs>
                  ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/determinism.toml ${CMAKE_CURRENT_BINARY_DIR}/render)
+
+# MPI: mpirun -np 2 and -np 3 equal one process; interrupt and resume (when built with MPI).
+if(ISBS_WITH_MPI)
+  add_test(NAME mpi-equals-single-process
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equals_single.sh $<TARGET_FILE:isbs>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/determinism.toml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/estimators.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+endif()

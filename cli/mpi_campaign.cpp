@@ -1,0 +1,148 @@
+#include "mpi_campaign.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <filesystem>
+#include <vector>
+
+#include "run_record.h"
+#include "strata.h"
+
+namespace isbs::cli {
+namespace {
+
+constexpr int kTagRequest = 1;  ///< worker → 0: ready (payload: nothing)
+constexpr int kTagWork = 2;     ///< 0 → worker: runs [begin, end) (payload: two longs)
+constexpr int kTagStop = 3;     ///< 0 → worker: no more work
+constexpr int kTagResult = 4;   ///< worker → 0: the block's records, stratum by stratum
+
+constexpr long kBlockRuns = 16;
+
+struct Layout {
+    std::size_t length;           ///< doubles per record
+    std::size_t configurations;
+    int strata;
+};
+
+Layout layout_of(const Campaign& campaign) {
+    return {RecordCodec(campaign.inputs.size(), campaign.faults.size()).length(), campaign.configurations.size(),
+            static_cast<int>(campaign_strata(campaign).size())};
+}
+
+/// True when every record of runs [begin, end) is already in the checkpoint.
+bool block_finished(const Campaign& campaign, const Checkpoint& checkpoint, const Layout& layout, long begin, long end) {
+    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
+    std::vector<double> slot(layout.length);
+    RunRecord scratch;
+    for (int s = 0; s < layout.strata; ++s)
+        for (long run = begin; run < end; ++run)
+            for (std::size_t c = 0; c < layout.configurations; ++c) {
+                checkpoint.read(record_slot(campaign, s, run, static_cast<int>(c)), slot);
+                if (!codec.decode(slot, scratch)) return false;
+            }
+    return true;
+}
+
+void work(const Campaign& campaign, const std::string& scratch_dir, int threads) {
+    const Layout layout = layout_of(campaign);
+    const std::size_t slots = static_cast<std::size_t>(layout.strata) * static_cast<std::size_t>(campaign.runs) *
+                              layout.configurations;
+    const std::string path = scratch_dir + "/rank-" + std::to_string(mpi_rank()) + ".bin";
+    for (;;) {
+        MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD);
+        long range[2];
+        MPI_Status status;
+        MPI_Recv(range, 2, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+        if (status.MPI_TAG == kTagStop) break;
+        Checkpoint local(path, campaign.file_hash, layout.length, slots, false);
+        EngineOptions options;
+        options.threads = threads;
+        options.run_begin = range[0];
+        options.run_end = range[1];
+        run_campaign(campaign, local, options);
+        const std::size_t per_stratum = static_cast<std::size_t>(range[1] - range[0]) * layout.configurations;
+        std::vector<double> records(static_cast<std::size_t>(layout.strata) * per_stratum * layout.length);
+        for (int s = 0; s < layout.strata; ++s)
+            local.read_many(record_slot(campaign, s, range[0], 0), per_stratum,
+                            std::span(records).subspan(static_cast<std::size_t>(s) * per_stratum * layout.length,
+                                                       per_stratum * layout.length));
+        MPI_Send(range, 2, MPI_LONG, 0, kTagResult, MPI_COMM_WORLD);
+        MPI_Send(records.data(), static_cast<int>(records.size()), MPI_DOUBLE, 0, kTagResult, MPI_COMM_WORLD);
+    }
+    std::filesystem::remove(path);
+}
+
+EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const std::atomic<bool>* interrupt) {
+    const auto start = std::chrono::steady_clock::now();
+    const Layout layout = layout_of(campaign);
+    std::vector<std::pair<long, long>> blocks;
+    for (long begin = 0; begin < campaign.runs; begin += kBlockRuns) {
+        const long end = std::min(begin + kBlockRuns, campaign.runs);
+        if (!block_finished(campaign, checkpoint, layout, begin, end)) blocks.emplace_back(begin, end);
+    }
+    std::size_t next = 0;
+    int stopped = 0;
+    const int workers = mpi_size() - 1;
+    EngineResult result;
+    while (stopped < workers) {
+        MPI_Status status;
+        MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+        const int worker = status.MPI_SOURCE;
+        if (status.MPI_TAG == kTagResult) {
+            long range[2];
+            MPI_Recv(range, 2, MPI_LONG, worker, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            const std::size_t per_stratum = static_cast<std::size_t>(range[1] - range[0]) * layout.configurations;
+            std::vector<double> records(static_cast<std::size_t>(layout.strata) * per_stratum * layout.length);
+            MPI_Recv(records.data(), static_cast<int>(records.size()), MPI_DOUBLE, worker, kTagResult, MPI_COMM_WORLD,
+                     MPI_STATUS_IGNORE);
+            for (int s = 0; s < layout.strata; ++s)
+                checkpoint.write(record_slot(campaign, s, range[0], 0),
+                                 std::span(records).subspan(static_cast<std::size_t>(s) * per_stratum * layout.length,
+                                                            per_stratum * layout.length));
+            continue;
+        }
+        MPI_Recv(nullptr, 0, MPI_BYTE, worker, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        const bool interrupted = interrupt && interrupt->load();
+        if (next < blocks.size() && !interrupted) {
+            long range[2] = {blocks[next].first, blocks[next].second};
+            ++next;
+            MPI_Send(range, 2, MPI_LONG, worker, kTagWork, MPI_COMM_WORLD);
+        } else {
+            MPI_Send(nullptr, 0, MPI_LONG, worker, kTagStop, MPI_COMM_WORLD);
+            ++stopped;
+        }
+    }
+    result.interrupted = next < blocks.size();
+    result.runs_done = result.interrupted ? 0 : campaign.runs;
+    result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace
+
+MpiSession::MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
+MpiSession::~MpiSession() { MPI_Finalize(); }
+
+int mpi_rank() {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    return rank;
+}
+
+int mpi_size() {
+    int size = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    return size;
+}
+
+EngineResult run_campaign_mpi(const Campaign& campaign, Checkpoint* checkpoint, const std::string& scratch_dir,
+                              int threads, const std::atomic<bool>* interrupt) {
+    if (mpi_rank() != 0) {
+        work(campaign, scratch_dir, threads);
+        return {};
+    }
+    return coordinate(campaign, *checkpoint, interrupt);
+}
+
+}  // namespace isbs::cli

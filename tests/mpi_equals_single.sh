@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# `mpirun -np 2` and `-np 3` give the same outputs as one process (outside
+# provenance), and an interrupted MPI campaign resumes to the same bytes.
+# Usage: tests/mpi_equals_single.sh ISBS_EXECUTABLE CAMPAIGN_FILE LONG_CAMPAIGN_FILE WORK_DIR
+# (the long campaign is the one interrupted: it must outlast the first block)
+set -euo pipefail
+isbs=$1 campaign=$2 long=$3 work=$4
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+mpi=(mpirun --allow-run-as-root --oversubscribe)
+strip() { sed '/"provenance"/,/},/d' "$1"; }
+"$isbs" run "$campaign" --out single >/dev/null 2>&1
+for np in 2 3; do
+  "${mpi[@]}" -np $np "$isbs" run "$campaign" --out np$np --threads 1 >/dev/null 2>&1
+  cmp single/runs.csv np$np/runs.csv
+  cmp single/junit.xml np$np/junit.xml
+  diff <(strip single/summary.json) <(strip np$np/summary.json)
+  echo "mpirun -np $np: same runs.csv, junit.xml and summary.json as one process"
+done
+# Interrupt rank 0 once the first block is in the checkpoint, then resume.
+"$isbs" run "$long" --out long >/dev/null 2>&1
+"${mpi[@]}" -np 2 "$isbs" run "$long" --out cut --threads 1 >cut.log 2>&1 &
+pid=$!
+for i in $(seq 3000); do
+  [ -s cut/checkpoint.bin ] && [ "$(stat -c %s cut/checkpoint.bin)" -gt 64 ] && break
+  sleep 0.01
+done
+kill -INT $pid
+status=0; wait $pid || status=$?
+if [ -f cut/runs.csv ]; then
+  echo "the campaign finished before the interrupt took effect; resume not exercised"; exit 1
+fi
+[ "$status" -ne 0 ] || { echo "interrupted mpirun exited 0"; exit 1; }
+"${mpi[@]}" -np 2 "$isbs" run "$long" --out cut --threads 1 --resume >/dev/null 2>&1
+cmp long/runs.csv cut/runs.csv
+echo "interrupted (exit $status) and resumed under MPI: same runs.csv"
