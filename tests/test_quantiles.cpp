@@ -16,36 +16,17 @@
 #include <stdexcept>
 #include <vector>
 
+#include "coverage_support.h"
 #include "quantiles.h"
+
+using isbs::test::kAllowance;
+using isbs::test::kExperiments;
+using isbs::test::kNominal;
+using isbs::test::SplitMix64;
 
 namespace {
 
-constexpr double kNominal = 0.95;
-constexpr int kExperiments = 2000;
-const double kAllowance = 3.0 * std::sqrt(kNominal * (1.0 - kNominal) / kExperiments);
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-/// splitmix64 (Steele, Lea, Flood 2014) and uniforms on [0, 1) from its top 53 bits.
-class SplitMix64 {
-public:
-    explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        return z ^ (z >> 31);
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-    std::vector<double> sorted_uniforms(std::size_t n) {
-        std::vector<double> sample(n);
-        for (double& x : sample) x = uniform();
-        std::sort(sample.begin(), sample.end());
-        return sample;
-    }
-
-private:
-    std::uint64_t state_;
-};
 
 /// 1, 2, …, n: each order statistic is its own rank.
 std::vector<double> ranks(long n) {
