@@ -7,6 +7,7 @@ add_library(isbs_campaigns
   checkpoint.cpp
   distribution.cpp
   engine.cpp
+  outcomes.cpp
   record_reader.cpp
   run_record.cpp
   sampler.cpp

@@ -29,6 +29,9 @@ struct FaultParameterDraw {
     Distribution distribution;
 };
 
+/// Fault combinations are 64-bit masks (bit i: campaign fault i).
+inline constexpr std::size_t kMaxCampaignFaults = 64;
+
 struct CampaignFault {
     FaultKind kind;
     std::string name;                ///< id, or id#n for the n-th entry of the same id (n ≥ 2)

@@ -293,6 +293,7 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
 }
 
 constexpr std::string_view kProbabilityMetrics[] = {"overrun_probability", "failure_overrun_probability",
+                                                    "overrun_with_faults_probability",
                                                     "performance_overrun_probability"};
 
 bool is_probability_metric(std::string_view metric) {
@@ -327,7 +328,7 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
         throw InputError(at(context, metric, prefix + ".metric"),
                          "unknown metric '" + criterion.metric +
                              "' (metrics: overrun_probability, failure_overrun_probability, "
-                             "performance_overrun_probability, numerical_failures, "
+                             "overrun_with_faults_probability, performance_overrun_probability, numerical_failures, "
                              "stop_distance_{mean,sd,p50,p90,p95,p99,p999,max,min}_m, "
                              "brake_pressure_{mean,sd,p50,p90,p95,p99,p999,max,min}_pa)");
     if (const toml::node* node = t.get("per")) {
@@ -415,7 +416,13 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
     if (const toml::node* inputs = root.get("inputs")) read_inputs(context, *inputs->as_table(), c);
     if (const toml::node* faults = root.get("faults")) {
         std::size_t index = 0;
-        for (const toml::node& fault : *faults->as_array()) read_fault(context, *fault.as_table(), index++, c);
+        for (const toml::node& fault : *faults->as_array()) {
+            // Fault combinations are bit masks of 64 bits.
+            if (index == kMaxCampaignFaults)
+                throw InputError(at(context, fault, "faults[" + std::to_string(index + 1) + "]"),
+                                 "a campaign has at most " + std::to_string(kMaxCampaignFaults) + " faults");
+            read_fault(context, *fault.as_table(), index++, c);
+        }
     }
     if (const toml::node* criteria = root.get("criteria")) {
         std::size_t index = 0;

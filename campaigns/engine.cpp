@@ -7,8 +7,10 @@
 #include <exception>
 #include <mutex>
 
+#include "outcomes.h"
 #include "run.h"
 #include "sampler.h"
+#include "stop_distance_bound.h"
 
 namespace isbs {
 namespace {
@@ -36,8 +38,33 @@ struct Worker {
     LandingWorkspace workspace;
     SampledRun sampled;
     RunRecord record;
+    RunSpec twin_spec;
     std::vector<double> slots;
 };
+
+/// Fills `worker.record.twin` (STATISTICS.md "Twin"): the run itself when no fault
+/// acts in its configuration; the no-fault stratum's run in stratified mode (read
+/// back with the records); otherwise simulated when the run needs it.
+void attach_twin(const CampaignContext& context, Worker& worker) {
+    RunRecord& r = worker.record;
+    TwinOutcome& twin = r.twin;
+    twin = {};
+    if (!has_active_fault(context.campaign, r)) {
+        twin = {TwinSource::self, r.landing.status, r.landing.stop_distance_m, 0};
+        return;
+    }
+    if (context.campaign.mode == CampaignMode::stratified) {
+        twin.source = TwinSource::no_fault_stratum;
+        return;
+    }
+    worker.twin_spec = worker.sampled.spec;
+    worker.twin_spec.faults.clear();
+    const double bound_m = stop_distance_lower_bound_m(prepare_plant(worker.twin_spec));
+    if (!needs_simulated_twin(context.campaign, r, bound_m)) return;
+    const RunOutcome outcome = simulate_run(worker.twin_spec, context.design, context.settings, worker.workspace);
+    twin = {TwinSource::simulated, outcome.landing.status, outcome.landing.stop_distance_m,
+            outcome.landing.integrator.accepted_steps};
+}
 
 /// Simulates (stratum, run) in configuration c into `record`.
 void simulate_into(const CampaignContext& context, Worker& worker, int stratum, long run, int configuration,
@@ -54,6 +81,7 @@ void simulate_into(const CampaignContext& context, Worker& worker, int stratum, 
     r.faults = worker.sampled.faults;
     r.landing = outcome.landing;
     r.monitor_trip_time_s = outcome.monitor_trip_time_s;
+    attach_twin(context, worker);
 }
 
 }  // namespace
@@ -62,10 +90,6 @@ std::size_t record_slot(const Campaign& campaign, int stratum, long run, int con
     const auto configurations = campaign.configurations.size();
     return (static_cast<std::size_t>(stratum) * static_cast<std::size_t>(campaign.runs) +
             static_cast<std::size_t>(run)) * configurations + static_cast<std::size_t>(configuration);
-}
-
-bool is_overrun(const Campaign& campaign, const RunRecord& record) {
-    return !record.landing.stopped || record.landing.stop_distance_m > campaign.runway_length_m;
 }
 
 EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options) {
@@ -162,7 +186,11 @@ RunRecord replay_run(const Campaign& campaign, int stratum, long run, int config
     Worker worker;
     context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, worker.sampled);
     simulate_into(context, worker, stratum, run, configuration, observer);
-    return worker.record;
+    if (worker.record.twin.source != TwinSource::no_fault_stratum) return worker.record;
+    RunRecord record = worker.record;
+    const RunRecord twin = replay_run(campaign, 0, run, configuration);
+    record.twin = {TwinSource::no_fault_stratum, twin.landing.status, twin.landing.stop_distance_m, 0};
+    return record;
 }
 
 }  // namespace isbs

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "campaign.h"
+#include "outcomes.h"
 #include "checkpoint.h"
 #include "run_record.h"
 #include "strata.h"
@@ -49,14 +50,11 @@ struct EngineResult {
 /// The slot of (stratum, run, configuration) in the checkpoint.
 std::size_t record_slot(const Campaign& campaign, int stratum, long run, int configuration);
 
-/// True when the record counts as an overrun: it did not stop (overrun, t_max or a
-/// numerical failure, all read conservatively) or stopped past the runway's end.
-bool is_overrun(const Campaign& campaign, const RunRecord& record);
-
 /// Runs the campaign's missing runs into `checkpoint` (created or resumed by the caller).
 EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options);
 
-/// Re-runs one (stratum, run) in one configuration: the record a campaign stores for it.
+/// Re-runs one (stratum, run) in one configuration: the record a campaign stores for it,
+/// with its twin as the records are read back (stratified: the no-fault stratum's run, re-run too).
 RunRecord replay_run(const Campaign& campaign, int stratum, long run, int configuration,
                      TickObserver* observer = nullptr);
 

@@ -10,7 +10,8 @@
 
 namespace isbs {
 
-/// Calls `visit` for every record of runs [0, runs_done) in index order; throws
+/// Calls `visit` for every record of runs [0, runs_done) in index order, with the
+/// stratified twins filled in from the no-fault stratum; throws
 /// std::runtime_error naming the first missing record.
 void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done,
                      const std::function<void(const RunRecord&)>& visit);

@@ -62,8 +62,20 @@ constexpr std::size_t kHeadFields = 4;  // run, stratum, configuration, weight
 
 std::span<const ResultField> result_fields() { return kFields; }
 
+std::string_view twin_source_name(TwinSource source) {
+    switch (source) {
+        case TwinSource::not_needed: return "not-needed";
+        case TwinSource::self: return "self";
+        case TwinSource::no_fault_stratum: return "no-fault-stratum";
+        case TwinSource::simulated: return "simulated";
+    }
+    return "?";
+}
+
 RecordCodec::RecordCodec(std::size_t inputs, std::size_t faults)
-    : inputs_(inputs), faults_(faults), length_(kHeadFields + inputs + kPerFault * faults + kFields.size() + 1) {}
+    : inputs_(inputs),
+      faults_(faults),
+      length_(kHeadFields + inputs + kPerFault * faults + kFields.size() + kTwinFields + 1) {}
 
 void RecordCodec::encode(const RunRecord& record, std::span<double> slot) const {
     std::size_t i = 0;
@@ -82,6 +94,10 @@ void RecordCodec::encode(const RunRecord& record, std::span<double> slot) const 
         slot[i++] = draw.mode_value;
     }
     for (const ResultField& field : kFields) slot[i++] = field.get(record);
+    slot[i++] = static_cast<double>(record.twin.source);
+    slot[i++] = static_cast<double>(record.twin.status);
+    slot[i++] = record.twin.stop_distance_m;
+    slot[i++] = static_cast<double>(record.twin.integrator_steps);
     slot[i] = kFinishedMarker;
 }
 
@@ -106,6 +122,10 @@ bool RecordCodec::decode(std::span<const double> slot, RunRecord& record) const 
         draw.mode_value = slot[i++];
     }
     for (const ResultField& field : kFields) field.set(record, slot[i++]);
+    record.twin.source = static_cast<TwinSource>(static_cast<int>(slot[i++]));
+    record.twin.status = static_cast<LandingStatus>(static_cast<int>(slot[i++]));
+    record.twin.stop_distance_m = slot[i++];
+    record.twin.integrator_steps = static_cast<long>(slot[i++]);
     return true;
 }
 

@@ -22,6 +22,22 @@ struct FaultDraw {
     double mode_value = 0.0;
 };
 
+/// Where a run's fault-free twin comes from (STATISTICS.md "Twin").
+enum class TwinSource {
+    not_needed,        ///< faulty, but provably neither an attributable overrun nor major: not simulated
+    self,              ///< no fault acts in this configuration: the run is its own twin
+    no_fault_stratum,  ///< stratified: the no-fault stratum's run with the same index
+    simulated,         ///< simulated beside the run (monte-carlo and importance modes)
+};
+
+/// The same landing (inputs, configuration) without any fault.
+struct TwinOutcome {
+    TwinSource source = TwinSource::not_needed;
+    LandingStatus status = LandingStatus::ok;
+    double stop_distance_m = 0.0;   ///< meaningful unless source is not_needed
+    long integrator_steps = 0;      ///< simulated twins: what they cost
+};
+
 struct RunRecord {
     long run = 0;             ///< index within the stratum
     int stratum = 0;
@@ -31,6 +47,7 @@ struct RunRecord {
     std::vector<FaultDraw> faults;     ///< per campaign fault
     LandingResult landing;
     std::optional<double> monitor_trip_time_s;
+    TwinOutcome twin;
 };
 
 /// A per-run result field: its column name and how to read and write it as a double.
@@ -39,6 +56,8 @@ struct ResultField {
     double (*get)(const RunRecord&);
     void (*set)(RunRecord&, double);
 };
+
+std::string_view twin_source_name(TwinSource source);
 
 /// The result columns of runs.csv and of the checkpoint, in order.
 std::span<const ResultField> result_fields();
@@ -55,6 +74,7 @@ public:
 
 private:
     static constexpr std::size_t kPerFault = 6;
+    static constexpr std::size_t kTwinFields = 4;  // source, status, stop distance, integrator steps
     std::size_t inputs_, faults_, length_;
 };
 

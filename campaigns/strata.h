@@ -5,6 +5,7 @@
 // exact probability of that combination and no other. Plain Monte Carlo and
 // importance sampling use one stratum, "all", of weight 1 with nothing forced.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct Stratum {
     double weight;             ///< P(exactly these faults), or 1 for "all"
     std::string label;         ///< "no-fault", "pump-shaft-shear", "a+b", or "all"
     bool sampled_faults;       ///< faults drawn by probability (the "all" stratum)
+    std::uint64_t mask;        ///< `forced` as a bit mask (bit i: campaign fault i)
 };
 
 /// The campaign's strata in a fixed order: no-fault, singles in file order, pairs…
@@ -25,5 +27,18 @@ std::vector<Stratum> campaign_strata(const Campaign& campaign);
 /// Probability mass of the combinations not enumerated, P(more than max_order
 /// faults) (0 outside stratified mode).
 double residual_mass(const Campaign& campaign);
+
+/// The part of residual_mass in combinations that hold at least one fault of
+/// `relevant` (bit i: campaign fault i): P(more than max_order faults, ≥ 1 relevant).
+double residual_mass(const Campaign& campaign, std::uint64_t relevant);
+
+/// A fault combination as a bit mask (bit i: campaign fault i present).
+std::uint64_t combination_mask(const std::vector<int>& faults);
+
+/// P(exactly the faults of `mask` present) = Π_{i∈F} p_i Π_{i∉F} (1 − p_i).
+double combination_probability(const Campaign& campaign, std::uint64_t mask);
+
+/// "no-fault", or the fault names joined by "+", in campaign order.
+std::string combination_label(const Campaign& campaign, std::uint64_t mask);
 
 }  // namespace isbs

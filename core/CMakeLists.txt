@@ -21,6 +21,7 @@ add_library(isbs_core
   plant.cpp
   scenario.cpp
   sizing.cpp
+  stop_distance_bound.cpp
   trace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 add_library(isbs::core ALIAS isbs_core)

@@ -43,9 +43,13 @@ constexpr std::array kCatalogue = {
     FaultInfo{FaultKind::ground_speed_sensor, "ground-speed-sensor", "the nose-wheel (ground speed) sensor misreads",
               false, {}, kGroundModes},
     FaultInfo{FaultKind::central_hydraulic_loss, "central-hydraulic-loss",
-              "the aircraft central hydraulic system is lost: the isbs+central fallback has no source", false, {}, {}},
-    FaultInfo{FaultKind::backup_motor_fail, "backup-motor-fail", "the backup motor never engages", false, {}, {}},
+              "the aircraft central hydraulic system is lost: the isbs+central fallback has no source", false, {}, {},
+              Configuration::central},
+    FaultInfo{FaultKind::backup_motor_fail, "backup-motor-fail", "the backup motor never engages", false, {}, {},
+              Configuration::backup_motor},
 };
+
+static_assert(kCatalogue.size() == static_cast<std::size_t>(FaultKind::backup_motor_fail) + 1);
 
 }  // namespace
 
@@ -57,6 +61,11 @@ const FaultInfo* find_fault(std::string_view id) {
     for (const auto& info : kCatalogue)
         if (info.id == id) return &info;
     return nullptr;
+}
+
+bool fault_acts_in(FaultKind kind, Configuration configuration) {
+    const std::optional<Configuration> component_of = fault_info(kind).component_of;
+    return !component_of || *component_of == configuration;
 }
 
 std::string_view fault_id_list() {

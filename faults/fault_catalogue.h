@@ -6,6 +6,8 @@
 #include <span>
 #include <string_view>
 
+#include "configurations.h"
+
 namespace isbs {
 
 enum class FaultKind {
@@ -47,11 +49,17 @@ struct FaultInfo {
     bool latent;                                 ///< present from touchdown; takes no onset
     std::span<const SeverityInfo> severities;
     std::span<const SensorModeInfo> modes;       ///< sensor faults only
+    /// The configuration whose backup component it breaks; nullopt: an ISBS component, present everywhere.
+    std::optional<Configuration> component_of = std::nullopt;
 };
 
 std::span<const FaultInfo> fault_catalogue();
 const FaultInfo& fault_info(FaultKind kind);
 const FaultInfo* find_fault(std::string_view id);
+
+/// False when the fault breaks a component the configuration does not have: it is
+/// inert there, and a landing with it is its own fault-free twin (STATISTICS.md).
+bool fault_acts_in(FaultKind kind, Configuration configuration);
 
 /// The ids, comma-separated, for error messages.
 std::string_view fault_id_list();

@@ -2,6 +2,9 @@
 add_library(isbs_reports
   campaign_rows.cpp
   campaign_statistics.cpp
+  cut_sets.cpp
+  cut_sets_csv.cpp
+  fault_tree_xml.cpp
   html_report.cpp
   intervals.cpp
   junit_xml.cpp

@@ -1,13 +1,27 @@
 #include "campaign_rows.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "engine.h"
 #include "intervals.h"
 #include "record_reader.h"
 
 namespace isbs {
+namespace {
+
+/// P(the combination drawn is in scope) = [no_fault] Π_i (1 − p_i) + 1 − Π_{i∈faults} (1 − p_i).
+double scope_mass(const Campaign& campaign, const CombinationScope& scope) {
+    double none = 1.0, none_relevant = 1.0;
+    for (std::size_t i = 0; i < campaign.faults.size(); ++i) {
+        const double absent = 1.0 - campaign.faults[i].probability;
+        none *= absent;
+        if ((scope.faults >> i) & 1U) none_relevant *= absent;
+    }
+    return (scope.no_fault ? none : 0.0) + (1.0 - none_relevant);
+}
+
+}  // namespace
 
 std::vector<Rows> read_rows(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
     std::vector<Rows> rows(campaign.configurations.size());
@@ -15,9 +29,13 @@ std::vector<Rows> read_rows(const Campaign& campaign, const Checkpoint& checkpoi
         std::uint64_t mask = 0;
         for (std::size_t i = 0; i < r.faults.size(); ++i)
             if (r.faults[i].present) mask |= std::uint64_t{1} << i;
+        const bool twin_known = r.twin.source != TwinSource::not_needed;
         rows[static_cast<std::size_t>(r.configuration)].push_back(
             {r.stratum, r.run, r.weight, r.landing.stop_distance_m,
-             r.landing.brake_pressure_median_pa.value_or(std::nan("")), is_overrun(campaign, r), mask, r.landing.status});
+             r.landing.brake_pressure_median_pa.value_or(std::nan("")), is_overrun(campaign, r),
+             r.landing.status != LandingStatus::ok, attribution(campaign, r), r.twin.source,
+             twin_known ? r.twin.stop_distance_m : std::nan(""), r.twin.integrator_steps,
+             r.landing.integrator.accepted_steps, mask, r.landing.status});
     });
     return rows;
 }
@@ -36,19 +54,74 @@ std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stra
     return weights;
 }
 
+CombinationScope every_combination() { return {}; }
+CombinationScope no_fault_combination() { return {true, 0}; }
+CombinationScope faulty_combinations() { return {false, ~std::uint64_t{0}}; }
+
+CombinationScope acting_combinations(const Campaign& campaign, Configuration configuration) {
+    CombinationScope scope{false, 0};
+    for (std::size_t i = 0; i < campaign.faults.size(); ++i)
+        if (fault_acts_in(campaign.faults[i].kind, configuration)) scope.faults |= std::uint64_t{1} << i;
+    return scope;
+}
+
+std::vector<CombinationCount> combination_counts(const Campaign& campaign, const std::vector<Stratum>& strata,
+                                                 const Rows& rows, const RowPredicate& event,
+                                                 const CombinationScope& scope) {
+    std::vector<CombinationCount> counts;
+    if (campaign.mode == CampaignMode::stratified) {
+        std::vector<long> index(strata.size(), -1);
+        for (std::size_t s = 0; s < strata.size(); ++s) {
+            if (!scope.contains(strata[s].mask)) continue;
+            index[s] = static_cast<long>(counts.size());
+            counts.push_back({strata[s].mask, strata[s].weight, 0, 0});
+        }
+        for (const Row& row : rows) {
+            const long k = index[static_cast<std::size_t>(row.stratum)];
+            if (k < 0) continue;
+            ++counts[static_cast<std::size_t>(k)].trials;
+            counts[static_cast<std::size_t>(k)].events += event(row) ? 1 : 0;
+        }
+        return counts;
+    }
+    std::map<std::uint64_t, CombinationCount> groups;
+    for (const Row& row : rows) {
+        if (!scope.contains(row.fault_mask)) continue;
+        auto [it, fresh] = groups.try_emplace(row.fault_mask, CombinationCount{row.fault_mask, 0.0, 0, 0});
+        if (fresh) it->second.weight = combination_probability(campaign, row.fault_mask);
+        ++it->second.trials;
+        it->second.events += event(row) ? 1 : 0;
+    }
+    for (const auto& [mask, count] : groups) counts.push_back(count);
+    return counts;
+}
+
+double unsampled_mass(const Campaign& campaign, const std::vector<CombinationCount>& counts,
+                      const CombinationScope& scope) {
+    if (campaign.mode == CampaignMode::stratified) return residual_mass(campaign, scope.faults);
+    double covered = 0.0;
+    for (const CombinationCount& count : counts) covered += count.weight;
+    return std::clamp(scope_mass(campaign, scope) - covered, 0.0, 1.0);
+}
+
+StratifiedEstimate combination_estimate(const Campaign& campaign, const std::vector<CombinationCount>& counts,
+                                        const CombinationScope& scope, double confidence) {
+    std::vector<StratumCount> strata;
+    for (const CombinationCount& count : counts) strata.push_back({count.weight, count.events, count.trials});
+    return stratified_estimate(strata, unsampled_mass(campaign, counts, scope), confidence);
+}
+
 ProbabilityEstimate event_probability(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
-                                      double confidence, double residual, const RowPredicate& event,
-                                      const RowPredicate& select, bool add_residual) {
+                                      double confidence, const RowPredicate& event, const CombinationScope& scope) {
     ProbabilityEstimate e;
     e.confidence = confidence;
-    long events = 0;
-    for (const Row& row : rows) events += event(row) && select(row) ? 1 : 0;
-    e.events = events;
+    const auto counted = [&](const Row& row) { return scope.contains(row.fault_mask) && event(row); };
+    for (const Row& row : rows) e.events += counted(row) ? 1 : 0;
     e.trials = static_cast<long>(rows.size());
 
     if (campaign.mode == CampaignMode::monte_carlo) {
-        const Interval ci = clopper_pearson(events, e.trials, confidence);
-        e.probability = e.trials > 0 ? static_cast<double>(events) / static_cast<double>(e.trials) : 0.0;
+        const Interval ci = clopper_pearson(e.events, e.trials, confidence);
+        e.probability = e.trials > 0 ? static_cast<double>(e.events) / static_cast<double>(e.trials) : 0.0;
         e.ci_low = ci.low;
         e.ci_high = ci.high;
         e.method = "Clopper-Pearson";
@@ -57,55 +130,25 @@ ProbabilityEstimate event_probability(const Campaign& campaign, const std::vecto
 
     // Stratified, or importance sampling grouped by fault combination: Σ w_s k_s / n_s
     // with Bonferroni-combined Clopper–Pearson bounds (STATISTICS.md).
-    std::vector<StratumCount> counts;
-    double covered = 0.0;
-    if (campaign.mode == CampaignMode::stratified) {
-        for (std::size_t s = 0; s < strata.size(); ++s) {
-            StratumCount count{strata[s].weight, 0, 0};
-            bool counts_here = false;
-            for (const Row& row : rows) {
-                if (row.stratum != static_cast<int>(s)) continue;
-                ++count.trials;
-                counts_here = counts_here || select(row);
-                count.events += event(row) && select(row) ? 1 : 0;
-            }
-            if (counts_here || count.trials == 0) counts.push_back(count);
-        }
-        e.method = "stratified, Bonferroni-combined Clopper-Pearson";
-    } else {
-        std::map<std::uint64_t, StratumCount> groups;
-        for (const Row& row : rows) {
-            if (!select(row)) continue;
-            auto [it, fresh] = groups.try_emplace(row.fault_mask, StratumCount{1.0, 0, 0});
-            if (fresh)
-                for (std::size_t i = 0; i < campaign.faults.size(); ++i) {
-                    const double p = campaign.faults[i].probability;
-                    it->second.weight *= (row.fault_mask >> i) & 1U ? p : 1.0 - p;
-                }
-            ++it->second.trials;
-            it->second.events += event(row) ? 1 : 0;
-        }
-        for (const auto& [mask, count] : groups) {
-            counts.push_back(count);
-            covered += count.weight;
-        }
-        std::vector<double> ratios;
-        std::vector<std::uint8_t> flags;
-        for (const Row& row : rows) {
-            ratios.push_back(row.weight);
-            flags.push_back(event(row) && select(row) ? 1 : 0);
-        }
-        const WeightedEstimate weighted = weighted_estimate(ratios, flags);
-        e.weighted_estimate = weighted.estimate;
-        e.effective_sample_size = weighted.effective_sample_size;
-        e.method = "importance sampling grouped by fault combination, Bonferroni-combined Clopper-Pearson";
-    }
-    double unseen = campaign.mode == CampaignMode::stratified ? residual : std::max(0.0, 1.0 - covered);
-    if (!add_residual) unseen = 0.0;
-    const StratifiedEstimate estimate = stratified_estimate(counts, unseen, confidence);
+    const StratifiedEstimate estimate =
+        combination_estimate(campaign, combination_counts(campaign, strata, rows, event, scope), scope, confidence);
     e.probability = estimate.estimate;
     e.ci_low = estimate.low;
     e.ci_high = estimate.high;
+    if (campaign.mode == CampaignMode::stratified) {
+        e.method = "stratified, Bonferroni-combined Clopper-Pearson";
+        return e;
+    }
+    std::vector<double> ratios;
+    std::vector<std::uint8_t> flags;
+    for (const Row& row : rows) {
+        ratios.push_back(row.weight);
+        flags.push_back(counted(row) ? 1 : 0);
+    }
+    const WeightedEstimate weighted = weighted_estimate(ratios, flags);
+    e.weighted_estimate = weighted.estimate;
+    e.effective_sample_size = weighted.effective_sample_size;
+    e.method = "importance sampling grouped by fault combination, Bonferroni-combined Clopper-Pearson";
     return e;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The per-run values the campaign statistics need, read once from the checkpoint in
-// index order, and the one estimator of P(event ∧ selection) that every probability
-// in the reports goes through (STATISTICS.md): Clopper–Pearson in plain Monte
-// Carlo; the Bonferroni-combined stratified bound over strata (stratified mode) or
-// over fault combinations (importance sampling), plus the residual mass.
+// index order, and the one estimator of P(event) that every probability in the
+// reports goes through (STATISTICS.md): Clopper–Pearson in plain Monte Carlo; the
+// Bonferroni-combined stratified bound over strata (stratified mode) or over fault
+// combinations (importance sampling), plus the mass of the combinations in scope
+// that were never sampled.
 
 #include <cstdint>
 #include <functional>
@@ -13,7 +14,9 @@
 
 #include "campaign.h"
 #include "checkpoint.h"
+#include "intervals.h"
 #include "landing_result.h"
+#include "outcomes.h"
 #include "strata.h"
 
 namespace isbs {
@@ -34,9 +37,15 @@ struct Row {
     int stratum;
     long run;
     double weight;                    ///< importance likelihood ratio (1 otherwise)
-    double stop_distance_m;
+    double stop_distance_m;           ///< where it stopped, or (censored) where it ended
     double brake_pressure_median_pa;  ///< NaN when anti-skid never ran
     bool overrun;
+    bool censored;                    ///< did not stop: the true stop distance is beyond stop_distance_m
+    Attribution attribution;          ///< what its faults caused, against its twin
+    TwinSource twin_source;
+    double twin_stop_distance_m;      ///< NaN when the twin was not needed
+    long twin_integrator_steps;       ///< simulated twins
+    long integrator_steps;
     std::uint64_t fault_mask;         ///< bit i: campaign fault i present
     LandingStatus status;
 };
@@ -51,10 +60,49 @@ std::vector<Rows> read_rows(const Campaign& campaign, const Checkpoint& checkpoi
 std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
                                 long runs_done);
 
-/// P(event ∧ select) per landing with its interval; `add_residual` adds the mass of
-/// the fault combinations never sampled to the upper bound (whenever `select` admits faults).
+/// The fault combinations an event can occur in. In every other combination it is
+/// exactly 0 by construction (a fact, not a sample): those take no share of α and
+/// add nothing to a bound.
+struct CombinationScope {
+    bool no_fault = true;          ///< the combination without faults
+    std::uint64_t faults = ~std::uint64_t{0};  ///< a faulty combination is in scope when it holds one of these
+    bool contains(std::uint64_t mask) const { return mask == 0 ? no_fault : (mask & faults) != 0; }
+};
+
+CombinationScope every_combination();
+CombinationScope no_fault_combination();
+CombinationScope faulty_combinations();
+/// The combinations with at least one fault that acts in `configuration`: where an
+/// attributable outcome can happen.
+CombinationScope acting_combinations(const Campaign& campaign, Configuration configuration);
+
+/// One fault combination of the rows, with its exact weight and its counts.
+struct CombinationCount {
+    std::uint64_t mask;
+    double weight;            ///< P(exactly this combination)
+    long events;
+    long trials;
+};
+
+/// The combinations in scope with their counts of `event`: the strata (stratified
+/// mode, every one in scope, also without runs), or the combinations the rows hold,
+/// by mask (the other modes).
+std::vector<CombinationCount> combination_counts(const Campaign& campaign, const std::vector<Stratum>& strata,
+                                                 const Rows& rows, const RowPredicate& event,
+                                                 const CombinationScope& scope);
+
+/// The mass of the combinations in scope that `counts` leaves out: the residual of
+/// the strata not enumerated (stratified), or those never sampled (other modes).
+double unsampled_mass(const Campaign& campaign, const std::vector<CombinationCount>& counts,
+                      const CombinationScope& scope);
+
+/// The stratified estimate over `counts` (stratified_estimate with unsampled_mass).
+StratifiedEstimate combination_estimate(const Campaign& campaign, const std::vector<CombinationCount>& counts,
+                                        const CombinationScope& scope, double confidence);
+
+/// P(event) per landing with its interval, the event counted only in rows of
+/// combinations in `scope`.
 ProbabilityEstimate event_probability(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
-                                      double confidence, double residual, const RowPredicate& event,
-                                      const RowPredicate& select, bool add_residual);
+                                      double confidence, const RowPredicate& event, const CombinationScope& scope);
 
 }  // namespace isbs

@@ -13,31 +13,38 @@ namespace isbs {
 namespace {
 
 bool is_overrun_row(const Row& row) { return row.overrun; }
-bool any_row(const Row&) { return true; }
-bool no_fault_row(const Row& row) { return row.fault_mask == 0; }
-bool faulty_row(const Row& row) { return row.fault_mask != 0; }
+bool is_attributable_overrun(const Row& row) { return row.attribution == Attribution::overrun; }
 
-DistributionSummary summarise(std::vector<std::pair<double, double>> value_weight, bool equal_weights) {
+/// One value of a distribution: its statistical weight and whether it is censored.
+struct Value {
+    double value;
+    double weight;
+    bool censored;
+};
+
+DistributionSummary summarise(std::vector<Value> values, bool equal_weights) {
     DistributionSummary s;
-    value_weight.erase(std::remove_if(value_weight.begin(), value_weight.end(),
-                                      [](const auto& vw) { return std::isnan(vw.first) || !(vw.second > 0); }),
-                       value_weight.end());
-    s.n = static_cast<long>(value_weight.size());
-    if (value_weight.empty()) return s;
+    values.erase(std::remove_if(values.begin(), values.end(),
+                                [](const Value& v) { return std::isnan(v.value) || !(v.weight > 0); }),
+                 values.end());
+    s.n = static_cast<long>(values.size());
+    if (values.empty()) return s;
     std::vector<double> in_order, weights;
-    for (const auto& [v, w] : value_weight) {
-        in_order.push_back(v);
-        weights.push_back(w);
+    for (const Value& v : values) {
+        in_order.push_back(v.value);
+        weights.push_back(v.weight);
+        if (!v.censored) continue;
+        ++s.censored;
+        s.censored_from = std::min(s.censored_from, v.value);
     }
     const Moments m = equal_weights ? moments_in_order(in_order) : weighted_moments(in_order, weights);
     s.mean = m.mean;
     s.sd = m.sd;
-    std::stable_sort(value_weight.begin(), value_weight.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(values.begin(), values.end(), [](const Value& a, const Value& b) { return a.value < b.value; });
     std::vector<double> sorted, sorted_weights;
-    for (const auto& [v, w] : value_weight) {
-        sorted.push_back(v);
-        sorted_weights.push_back(w);
+    for (const Value& v : values) {
+        sorted.push_back(v.value);
+        sorted_weights.push_back(v.weight);
     }
     const auto quantile = [&](double q) {
         return equal_weights ? exact_quantile(sorted, q) : weighted_quantile(sorted, sorted_weights, q);
@@ -65,21 +72,22 @@ double metric_statistic(const DistributionSummary& s, std::string_view stat) {
 }
 
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
-                         double residual, const ConfigurationStatistics& stats,
+                         const ConfigurationStatistics& stats,
                          const Criterion& criterion) {
     CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true};
     const std::string& m = criterion.metric;
     const bool no_fault = criterion.stratum == "no-fault";
     const double per = criterion.per == CriterionPer::flight_hour ? 1.0 / campaign.flight_hours : 1.0;
     if (m.ends_with("_probability")) {
-        const auto select = [&](const Row& row) {
-            if (m == "failure_overrun_probability") return row.fault_mask != 0;
-            if (m == "performance_overrun_probability" || no_fault) return row.fault_mask == 0;
-            return true;
-        };
-        const bool add_residual = m != "performance_overrun_probability" && !no_fault;
-        const ProbabilityEstimate e = event_probability(campaign, strata, rows, criterion.confidence, residual,
-                                                        is_overrun_row, select, add_residual);
+        const Configuration configuration = stats.configuration;
+        const bool failure = m == "failure_overrun_probability";
+        const CombinationScope scope = failure                                   ? acting_combinations(campaign, configuration)
+                                       : m == "overrun_with_faults_probability" ? faulty_combinations()
+                                       : m == "performance_overrun_probability" || no_fault ? no_fault_combination()
+                                                                                            : every_combination();
+        const ProbabilityEstimate e =
+            event_probability(campaign, strata, rows, criterion.confidence,
+                              failure ? RowPredicate(is_attributable_overrun) : RowPredicate(is_overrun_row), scope);
         result.value = e.probability * per;
         // A maximum holds when the whole interval is below it; a minimum when it is above.
         if (criterion.max) result.holds = result.holds && e.ci_high * per <= *criterion.max;
@@ -104,9 +112,15 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
     return result;
 }
 
+/// k of n with its Clopper–Pearson interval (a conditional probability over some runs).
+ProbabilityEstimate conditional_estimate(long events, long trials, double confidence) {
+    const Interval ci = clopper_pearson(events, trials, confidence);
+    return {trials > 0 ? static_cast<double>(events) / static_cast<double>(trials) : 0.0,
+            ci.low, ci.high, confidence, events, trials, "Clopper-Pearson", std::nullopt, std::nullopt};
+}
+
 ConfigurationStatistics configuration_statistics(const Campaign& campaign, const std::vector<Stratum>& strata,
-                                                 const Rows& rows, long runs_done, double residual,
-                                                 Configuration configuration) {
+                                                 const Rows& rows, long runs_done, Configuration configuration) {
     ConfigurationStatistics s;
     s.configuration = configuration;
     s.runs = static_cast<long>(rows.size());
@@ -121,14 +135,23 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     }
     const std::vector<double> weights = row_weights(campaign, strata, rows, runs_done);
     const bool equal_weights = campaign.mode == CampaignMode::monte_carlo;
-    std::vector<std::pair<double, double>> distance, pressure, distance_nf, pressure_nf;
+    std::vector<Value> distance, pressure, distance_nf, pressure_nf;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        distance.emplace_back(rows[i].stop_distance_m, weights[i]);
-        pressure.emplace_back(rows[i].brake_pressure_median_pa, weights[i]);
-        if (rows[i].fault_mask == 0) {
-            distance_nf.emplace_back(rows[i].stop_distance_m, weights[i]);
-            pressure_nf.emplace_back(rows[i].brake_pressure_median_pa, weights[i]);
+        const Row& row = rows[i];
+        distance.push_back({row.stop_distance_m, weights[i], row.censored});
+        pressure.push_back({row.brake_pressure_median_pa, weights[i], false});
+        if (row.fault_mask == 0) {
+            distance_nf.push_back(distance.back());
+            pressure_nf.push_back(pressure.back());
         }
+        switch (row.twin_source) {
+            case TwinSource::self: ++s.twins.self; break;
+            case TwinSource::no_fault_stratum: ++s.twins.no_fault_stratum; break;
+            case TwinSource::simulated: ++s.twins.simulated; break;
+            case TwinSource::not_needed: ++s.twins.not_needed; break;
+        }
+        s.twins.simulated_steps += row.twin_integrator_steps;
+        s.twins.run_steps += row.integrator_steps;
     }
     s.stop_distance_m = summarise(distance, equal_weights);
     s.brake_pressure_median_pa = summarise(pressure, equal_weights);
@@ -136,40 +159,42 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     s.no_fault_brake_pressure_median_pa = summarise(pressure_nf, equal_weights);
 
     const double conf = campaign.confidence;
-    s.overrun = event_probability(campaign, strata, rows, conf, residual, is_overrun_row, any_row, true);
-    s.performance_overrun = event_probability(campaign, strata, rows, conf, residual, is_overrun_row, no_fault_row, false);
-    s.failure_overrun = event_probability(campaign, strata, rows, conf, residual, is_overrun_row, faulty_row, true);
+    s.overrun = event_probability(campaign, strata, rows, conf, is_overrun_row, every_combination());
+    s.performance_overrun = event_probability(campaign, strata, rows, conf, is_overrun_row, no_fault_combination());
+    s.failure_overrun = event_probability(campaign, strata, rows, conf, is_attributable_overrun,
+                                          acting_combinations(campaign, configuration));
+    s.overrun_with_faults = event_probability(campaign, strata, rows, conf, is_overrun_row, faulty_combinations());
+    s.cut_sets = failure_cut_sets(campaign, strata, rows, configuration);
 
     for (std::size_t i = 0; i < campaign.faults.size(); ++i) {
         FaultBreakdown f;
         f.fault = campaign.faults[i].name;
+        f.acts = fault_acts_in(campaign.faults[i].kind, configuration);
         for (const Row& row : rows)
             if ((row.fault_mask >> i) & 1U) {
                 ++f.runs_with;
                 f.overruns += row.overrun ? 1 : 0;
+                f.attributable_overruns += is_attributable_overrun(row) ? 1 : 0;
             }
-        const Interval ci = clopper_pearson(f.overruns, f.runs_with, conf);
-        f.conditional = {f.runs_with > 0 ? static_cast<double>(f.overruns) / static_cast<double>(f.runs_with) : 0.0,
-                         ci.low, ci.high, conf, f.overruns, f.runs_with, "Clopper-Pearson", std::nullopt, std::nullopt};
+        f.conditional = conditional_estimate(f.overruns, f.runs_with, conf);
+        f.attributable_conditional = conditional_estimate(f.attributable_overruns, f.runs_with, conf);
         s.faults.push_back(f);
     }
     s.fault_free_distance_m =
         s.no_fault_stop_distance_m.n > 0 ? s.no_fault_stop_distance_m.p50 : s.stop_distance_m.p50;
-    s.exceedance = exceedance_curve(campaign, strata, rows, residual, 60);
-    s.hazards = hazard_classification(campaign, strata, rows, residual, s.fault_free_distance_m);
+    s.exceedance = exceedance_curve(campaign, strata, rows, 60);
+    s.hazards = hazard_classification(campaign, strata, rows, configuration);
     s.single_failures = single_failure_checks(campaign, rows, s.fault_free_distance_m);
     if (campaign.mode == CampaignMode::stratified) {
         for (std::size_t k = 0; k < strata.size(); ++k) {
-            StratumSummary st{strata[k].label, strata[k].weight, 0, 0, {}};
+            StratumSummary st{strata[k].label, strata[k].weight, 0, 0, 0, {}};
             for (const Row& row : rows)
                 if (row.stratum == static_cast<int>(k)) {
                     ++st.runs;
                     st.overruns += row.overrun ? 1 : 0;
+                    st.attributable_overruns += is_attributable_overrun(row) ? 1 : 0;
                 }
-            const Interval ci = clopper_pearson(st.overruns, st.runs, conf);
-            st.conditional = {st.runs > 0 ? static_cast<double>(st.overruns) / static_cast<double>(st.runs) : 0.0,
-                              ci.low, ci.high, conf, st.overruns, st.runs, "Clopper-Pearson", std::nullopt,
-                              std::nullopt};
+            st.conditional = conditional_estimate(st.overruns, st.runs, conf);
             s.strata.push_back(st);
         }
     }
@@ -185,8 +210,8 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoin
     result.residual_mass = residual_mass(campaign);
     const std::vector<Rows> rows = read_rows(campaign, checkpoint, runs_done);
     for (std::size_t c = 0; c < campaign.configurations.size(); ++c)
-        result.configurations.push_back(configuration_statistics(campaign, strata, rows[c], runs_done,
-                                                                 result.residual_mass, campaign.configurations[c]));
+        result.configurations.push_back(
+            configuration_statistics(campaign, strata, rows[c], runs_done, campaign.configurations[c]));
 
     for (std::size_t a = 0; a < rows.size(); ++a)
         for (std::size_t b = a + 1; b < rows.size(); ++b) {
@@ -208,8 +233,7 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoin
     for (const Criterion& criterion : campaign.criteria)
         for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
             if (criterion.configuration && *criterion.configuration != campaign.configurations[c]) continue;
-            result.criteria.push_back(evaluate(campaign, strata, rows[c], result.residual_mass,
-                                               result.configurations[c], criterion));
+            result.criteria.push_back(evaluate(campaign, strata, rows[c], result.configurations[c], criterion));
             result.all_criteria_hold = result.all_criteria_hold && result.criteria.back().holds;
         }
     return result;

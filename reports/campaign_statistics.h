@@ -6,6 +6,7 @@
 // criteria. Everything is reduced in run-index order, so it never depends on the
 // thread count.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,23 +14,36 @@
 #include "campaign.h"
 #include "campaign_rows.h"
 #include "checkpoint.h"
+#include "cut_sets.h"
 #include "intervals.h"
 #include "risk.h"
 #include "strata.h"
 
 namespace isbs {
 
+/// Statistics over runs; runs that did not stop (censored) are counted in every one
+/// at the distance where they ended, a lower bound of their stop distance. A statistic
+/// at or beyond the first censored value is therefore itself only a lower bound.
 struct DistributionSummary {
     long n = 0;
     double mean = 0, sd = 0, p50 = 0, p90 = 0, p95 = 0, p99 = 0, p999 = 0, max = 0, min = 0;
+    long censored = 0;                ///< runs without a stop among the n
+    double censored_from = std::numeric_limits<double>::infinity();  ///< the smallest censored value
+    /// True when `statistic` (one of this summary's order statistics) is a lower bound.
+    bool is_censored(double statistic) const { return statistic >= censored_from; }
+    /// With censored runs the mean is a lower bound and the sd is no measure of spread.
+    bool moments_censored() const { return censored > 0; }
 };
 
 
 struct FaultBreakdown {
     std::string fault;
+    bool acts = true;         ///< false: inert in this configuration (a component it does not have)
     long runs_with = 0;       ///< runs in which it was present
     long overruns = 0;
+    long attributable_overruns = 0;
     ProbabilityEstimate conditional;  ///< P(overrun | present), Clopper–Pearson on those runs
+    ProbabilityEstimate attributable_conditional;  ///< P(attributable overrun | present)
 };
 
 struct StratumSummary {
@@ -37,7 +51,18 @@ struct StratumSummary {
     double weight = 0;
     long runs = 0;
     long overruns = 0;
+    long attributable_overruns = 0;
     ProbabilityEstimate conditional;  ///< P(overrun | this combination)
+};
+
+/// The twins behind the attributable outcomes, and what the simulated ones cost.
+struct TwinCounts {
+    long self = 0;              ///< runs without a fault acting: their own twin
+    long no_fault_stratum = 0;  ///< stratified: the no-fault stratum's run
+    long simulated = 0;         ///< simulated beside their run
+    long not_needed = 0;        ///< faulty runs that provably needed none
+    long simulated_steps = 0;   ///< integrator steps of the simulated twins
+    long run_steps = 0;         ///< integrator steps of the runs themselves
 };
 
 struct ConfigurationStatistics {
@@ -50,7 +75,10 @@ struct ConfigurationStatistics {
     DistributionSummary no_fault_brake_pressure_median_pa;
     ProbabilityEstimate overrun;                ///< P(overrun)
     ProbabilityEstimate performance_overrun;    ///< P(overrun, no fault)
-    ProbabilityEstimate failure_overrun;        ///< P(overrun, at least one fault)
+    ProbabilityEstimate failure_overrun;        ///< P(attributable overrun): the failure risk
+    ProbabilityEstimate overrun_with_faults;    ///< P(overrun, at least one fault), what a crew would see
+    TwinCounts twins;
+    FailureCutSets cut_sets;
     std::vector<FaultBreakdown> faults;
     std::vector<StratumSummary> strata;         ///< stratified mode
     double fault_free_distance_m = 0;           ///< the no-fault median stop distance

@@ -7,6 +7,8 @@
 
 #include "atomic_file.h"
 #include "configurations.h"
+#include "cut_sets_csv.h"
+#include "fault_tree_xml.h"
 #include "engine.h"
 #include "junit_xml.h"
 #include "runs_csv.h"
@@ -333,6 +335,12 @@ void write_report_files(const std::string& dir, const Campaign& campaign, const 
     AtomicFile junit(dir + "/junit.xml");
     write_junit_xml(junit.stream(), campaign, statistics);
     junit.commit();
+    AtomicFile cut_sets(dir + "/cutsets.csv");
+    write_cut_sets_csv(cut_sets.stream(), statistics);
+    cut_sets.commit();
+    AtomicFile fault_trees(dir + "/fault_trees.xml");
+    write_fault_trees_xml(fault_trees.stream(), campaign, statistics);
+    fault_trees.commit();
     AtomicFile report(dir + "/report.html");
     write_html_report(report.stream(), campaign, checkpoint, statistics, provenance);
     report.commit();

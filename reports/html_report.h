@@ -16,7 +16,8 @@ namespace isbs {
 void write_html_report(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint,
                        const CampaignStatistics& statistics, const Provenance& provenance, int worst_runs = 5);
 
-/// Writes DIR/report.html and DIR/junit.xml, each whole or not at all.
+/// Writes DIR/report.html, DIR/junit.xml, DIR/cutsets.csv and DIR/fault_trees.xml, each
+/// whole or not at all.
 void write_report_files(const std::string& dir, const Campaign& campaign, const Checkpoint& checkpoint,
                         const CampaignStatistics& statistics, const Provenance& provenance);
 

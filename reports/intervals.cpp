@@ -59,14 +59,19 @@ StratifiedEstimate stratified_estimate(std::span<const StratumCount> strata, dou
     }
     const double alpha_per_stratum = alpha / static_cast<double>(std::max(counting, 1L));  // unused when m = 0
 
-    StratifiedEstimate result{0.0, 0.0, 0.0, residual_mass};
+    StratifiedEstimate result{0.0, 0.0, 0.0, residual_mass, {}};
     for (const StratumCount& s : strata) {
-        if (s.weight == 0.0) continue;
+        if (s.weight == 0.0) {
+            result.stratum_bounds.push_back({0.0, 0.0});
+            continue;
+        }
         if (s.trials == 0) {
+            result.stratum_bounds.push_back({0.0, 0.0});
             result.residual_mass += s.weight;
             continue;
         }
         const Interval bounds = clopper_pearson_at(s.events, s.trials, alpha_per_stratum);
+        result.stratum_bounds.push_back(bounds);
         result.estimate += s.weight * (static_cast<double>(s.events) / static_cast<double>(s.trials));
         result.low += s.weight * bounds.low;
         result.high += s.weight * bounds.high;

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace isbs {
 
@@ -43,6 +44,10 @@ struct StratifiedEstimate {
     double low;            ///< Σ w_s L_s
     double high;           ///< min(1, Σ w_s U_s + residual_mass)
     double residual_mass;  ///< the mass the estimate leaves out (see below)
+    /// Per input stratum, its Clopper–Pearson bounds at level α/m; [0, 0] for one of
+    /// weight 0 or without runs (whose weight is in residual_mass), so that
+    /// high = min(1, Σ w_s bounds_s.high + residual_mass).
+    std::vector<Interval> stratum_bounds;
 };
 
 /// Stratified estimate with a Bonferroni interval (STATISTICS.md "Stratified").

@@ -13,28 +13,29 @@ namespace isbs {
 
 struct ExceedancePoint {
     double distance_m;
-    ProbabilityEstimate exceedance;   ///< P(stop distance > d), not-stopped runs counted as exceeding
+    ProbabilityEstimate exceedance;   ///< P(stop distance > d), censored runs (no stop) exceeding every d
 };
 
-/// P(D > d) on `points` distances from the shortest to the longest stop, plus the runway length.
+/// P(D > d) on `points` distances from the shortest to the longest real stop, plus the
+/// runway length; a censored run's end point is never a grid point.
 std::vector<ExceedancePoint> exceedance_curve(const Campaign& campaign, const std::vector<Stratum>& strata,
-                                              const Rows& rows, double residual, int points);
+                                              const Rows& rows, int points);
 
 struct HazardClass {
     std::string name;                 ///< catastrophic, major
     std::string outcome;              ///< what counts, in words
     double band_per_flight_hour;      ///< the airworthiness limit
-    ProbabilityEstimate per_landing;  ///< P(outcome and at least one fault)
+    ProbabilityEstimate per_landing;  ///< P(attributable outcome)
     double per_flight_hour;           ///< point estimate / flight hours
     double upper_per_flight_hour;     ///< upper bound / flight hours, compared with the band
     bool holds;
 };
 
-/// Failure conditions (outcomes in landings with at least one fault): an overrun is
-/// catastrophic; a stop beyond major_factor × the fault-free distance (the no-fault
-/// median) but on the runway is major.
+/// Failure conditions, the outcomes the faults cause (attribution against each run's
+/// fault-free twin): an attributable overrun is catastrophic; an attributable stop on
+/// the runway beyond major_factor × the twin's distance is major.
 std::vector<HazardClass> hazard_classification(const Campaign& campaign, const std::vector<Stratum>& strata,
-                                               const Rows& rows, double residual, double fault_free_distance_m);
+                                               const Rows& rows, Configuration configuration);
 
 struct SingleFailureCheck {
     std::string fault;
@@ -47,8 +48,9 @@ struct SingleFailureCheck {
 };
 
 /// For every single fault, the worst stop distance against 2× the fault-free one:
-/// run by run against the same landing without faults (stratified mode, common
-/// random numbers), else against the fault-free median.
+/// run by run against its twin where the twin is known, else against the fault-free
+/// median (a faulty run whose twin was not needed stopped within major_factor × any
+/// twin's distance).
 std::vector<SingleFailureCheck> single_failure_checks(const Campaign& campaign, const Rows& rows,
                                                       double fault_free_distance_m);
 

@@ -4,6 +4,7 @@
 
 #include "atomic_file.h"
 #include "configurations.h"
+#include "outcomes.h"
 #include "record_reader.h"
 #include "strata.h"
 
@@ -31,6 +32,7 @@ std::vector<std::string> run_columns(const Campaign& campaign) {
         }
     }
     for (const ResultField& field : result_fields()) columns.emplace_back(field.name);
+    for (const char* twin : {"twin", "twin_status", "twin_stop_distance_m", "attributable"}) columns.emplace_back(twin);
     return columns;
 }
 
@@ -64,6 +66,11 @@ std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<S
     }
     for (const ResultField& field : result_fields())
         cells.push_back(field.name == "status" ? std::string(status_name(r.landing.status)) : cell(field.get(r)));
+    const bool twin_known = r.twin.source != TwinSource::not_needed;
+    cells.emplace_back(twin_source_name(r.twin.source));
+    cells.push_back(twin_known ? std::string(status_name(r.twin.status)) : std::string());
+    cells.push_back(twin_known ? cell(r.twin.stop_distance_m) : std::string());
+    cells.emplace_back(attribution_name(attribution(campaign, r)));
     return cells;
 }
 

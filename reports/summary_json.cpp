@@ -1,5 +1,8 @@
 #include "summary_json.h"
 
+#include <string_view>
+#include <utility>
+
 #include "configurations.h"
 
 namespace isbs {
@@ -7,9 +10,22 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+/// The statistics, then `censored_runs` and, per statistic, whether it is only a lower
+/// bound because censored runs (no stop) reach it.
 Json distribution_json(const DistributionSummary& s) {
-    return Json{{"n", s.n},       {"mean", s.mean}, {"sd", s.sd},   {"p50", s.p50}, {"p90", s.p90},
-                {"p95", s.p95},   {"p99", s.p99},   {"p999", s.p999}, {"max", s.max}, {"min", s.min}};
+    const std::pair<const char*, double> statistics[] = {{"mean", s.mean}, {"sd", s.sd},     {"p50", s.p50},
+                                                         {"p90", s.p90},   {"p95", s.p95},   {"p99", s.p99},
+                                                         {"p999", s.p999}, {"max", s.max},   {"min", s.min}};
+    Json j{{"n", s.n}};
+    Json censored = Json::object();
+    for (const auto& [name, value] : statistics) {
+        j[name] = value;
+        const bool moment = std::string_view(name) == "mean" || std::string_view(name) == "sd";
+        censored[name] = s.n > 0 && (moment ? s.moments_censored() : s.is_censored(value));
+    }
+    j["censored_runs"] = s.censored;
+    j["censored"] = censored;
+    return j;
 }
 
 Json probability_json(const ProbabilityEstimate& e) {
@@ -68,12 +84,36 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
         cj["overrun"] = probability_json(c.overrun);
         cj["performance_overrun"] = probability_json(c.performance_overrun);
         cj["failure_overrun"] = probability_json(c.failure_overrun);
+        cj["failure_overrun"]["meaning"] = "attributable: the run overran and its fault-free twin did not";
+        cj["overrun_with_faults"] = probability_json(c.overrun_with_faults);
+        cj["twins"] = {{"self", c.twins.self},
+                       {"no_fault_stratum", c.twins.no_fault_stratum},
+                       {"simulated", c.twins.simulated},
+                       {"not_needed", c.twins.not_needed},
+                       {"simulated_integrator_steps", c.twins.simulated_steps},
+                       {"run_integrator_steps", c.twins.run_steps}};
+        Json cut_sets = Json::array();
+        for (long k = 0; k < c.cut_sets.cut_set_count; ++k) {
+            const CutSet& cut = c.cut_sets.combinations[static_cast<std::size_t>(k)];
+            cut_sets.push_back({{"combination", cut.label},
+                                {"probability", cut.weight},
+                                {"runs", cut.trials},
+                                {"attributable_overruns", cut.events},
+                                {"conditional", probability_json(cut.conditional)},
+                                {"contribution", cut.contribution},
+                                {"cumulative_share", cut.cumulative_share},
+                                {"minimal", cut.minimal}});
+        }
+        cj["cut_sets"] = cut_sets;
         Json faults = Json::array();
         for (const FaultBreakdown& f : c.faults)
             faults.push_back({{"fault", f.fault},
+                              {"acts_in_configuration", f.acts},
                               {"runs_with", f.runs_with},
                               {"overruns", f.overruns},
-                              {"conditional_overrun", probability_json(f.conditional)}});
+                              {"attributable_overruns", f.attributable_overruns},
+                              {"conditional_overrun", probability_json(f.conditional)},
+                              {"conditional_attributable_overrun", probability_json(f.attributable_conditional)}});
         cj["faults"] = faults;
         if (!c.strata.empty()) {
             Json strata = Json::array();
@@ -82,6 +122,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                                   {"probability", st.weight},
                                   {"runs", st.runs},
                                   {"overruns", st.overruns},
+                                  {"attributable_overruns", st.attributable_overruns},
                                   {"conditional_overrun", probability_json(st.conditional)}});
             cj["strata"] = strata;
         }

@@ -1,0 +1,61 @@
+#include "cut_sets.h"
+
+#include <algorithm>
+
+namespace isbs {
+
+FailureCutSets failure_cut_sets(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
+                                Configuration configuration) {
+    const CombinationScope scope = acting_combinations(campaign, configuration);
+    const auto attributable = [](const Row& row) { return row.attribution == Attribution::overrun; };
+    const std::vector<CombinationCount> counts = combination_counts(campaign, strata, rows, attributable, scope);
+    const StratifiedEstimate bound = combination_estimate(campaign, counts, scope, campaign.confidence);
+
+    FailureCutSets result;
+    result.unsampled_mass = bound.residual_mass;
+    result.upper = bound.high;
+    result.method = campaign.mode == CampaignMode::monte_carlo
+                        ? "runs grouped by fault combination (post-stratified), Bonferroni-combined Clopper-Pearson"
+                        : "by fault combination, Bonferroni-combined Clopper-Pearson";
+    for (std::size_t i = 0; i < counts.size(); ++i) {
+        const CombinationCount& c = counts[i];
+        if (c.trials == 0 || c.weight == 0.0) continue;
+        const double rate = static_cast<double>(c.events) / static_cast<double>(c.trials);
+        const Interval ci = clopper_pearson(c.events, c.trials, campaign.confidence);
+        CutSet cut{c.mask,
+                   combination_label(campaign, c.mask),
+                   c.weight,
+                   c.events,
+                   c.trials,
+                   {rate, ci.low, ci.high, campaign.confidence, c.events, c.trials, "Clopper-Pearson", {}, {}},
+                   c.weight * rate,
+                   bound.stratum_bounds[i].high,
+                   c.weight * bound.stratum_bounds[i].high,
+                   0.0,
+                   true};
+        result.combinations.push_back(std::move(cut));
+    }
+    std::stable_sort(result.combinations.begin(), result.combinations.end(), [](const CutSet& a, const CutSet& b) {
+        if ((a.events > 0) != (b.events > 0)) return a.events > 0;
+        if (a.contribution != b.contribution) return a.contribution > b.contribution;
+        return a.upper_contribution > b.upper_contribution;
+    });
+    for (const CutSet& c : result.combinations) {
+        result.estimate += c.contribution;
+        result.cut_set_count += c.events > 0 ? 1 : 0;
+    }
+    double cumulative = 0.0;
+    for (CutSet& c : result.combinations) {
+        if (c.events == 0) break;
+        cumulative += c.contribution;
+        c.cumulative_share = cumulative / result.estimate;
+        for (const CutSet& other : result.combinations) {
+            if (other.events == 0) break;
+            const bool proper_subset = other.mask != c.mask && (other.mask & c.mask) == other.mask;
+            if (proper_subset) c.minimal = false;
+        }
+    }
+    return result;
+}
+
+}  // namespace isbs
