@@ -119,6 +119,12 @@ ProbabilityEstimate event_probability(const Campaign& campaign, const std::vecto
     for (const Row& row : rows) e.events += counted(row) ? 1 : 0;
     e.trials = static_cast<long>(rows.size());
 
+    if (scope_mass(campaign, scope) == 0.0) {
+        // No combination the event can occur in: exactly 0, whatever the mode.
+        e.ci_low = e.ci_high = 0.0;
+        e.method = "structural zero: no fault combination it can occur in (no campaign fault acts here)";
+        return e;
+    }
     if (campaign.mode == CampaignMode::monte_carlo) {
         const Interval ci = clopper_pearson(e.events, e.trials, confidence);
         e.probability = e.trials > 0 ? static_cast<double>(e.events) / static_cast<double>(e.trials) : 0.0;

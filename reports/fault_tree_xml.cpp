@@ -51,6 +51,9 @@ void write_tree(std::ostream& out, const Campaign& campaign, const Configuration
     write_attribute(out, "configuration", config);
     write_attribute(out, "top-event", format_number(kind.upper ? cuts.upper : cuts.estimate));
     write_attribute(out, "method", cuts.method);
+    // Equal to top-event except in monte-carlo mode, where the summary's is the plain k/n.
+    write_attribute(out, "summary-failure-overrun",
+                    format_number(kind.upper ? c.failure_overrun.ci_high : c.failure_overrun.probability));
     out << "</attributes>\n    <define-gate name=\"" << tree << "_top\">\n";
     write_label(out, "      ", "attributable overrun, " + config);
     if (terms == 0 && !unsampled) {

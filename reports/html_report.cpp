@@ -125,6 +125,45 @@ void write_campaign(std::ostream& out, const Campaign& c) {
     out << "</table>\n";
 }
 
+/// An order statistic of stop distance: "≥ value (censored)" when runs that did not stop reach it.
+std::string order_statistic(const DistributionSummary& summary, double value) {
+    return summary.is_censored(value) ? "≥ " + num(value) + " <span class=dim>(censored)</span>" : num(value);
+}
+
+void write_cut_sets(std::ostream& out, const Campaign& campaign, const CampaignStatistics& s) {
+    out << "<h3>Cut sets of the failure condition (fault combinations with attributable overruns)</h3>\n"
+           "<p class=dim>Ranked by contribution w·k/n to the failure risk; conditional = P(attributable overrun | "
+           "combination) with its " << num(campaign.confidence * 100, 3) << " % Clopper-Pearson interval. Also in "
+           "<code>cutsets.csv</code> and, as Open-PSA fault trees, <code>fault_trees.xml</code>.</p>\n";
+    for (const auto& c : s.configurations) {
+        const FailureCutSets& cuts = c.cut_sets;
+        out << "<p><strong>" << config_id(c.configuration) << "</strong>: ";
+        if (cuts.cut_set_count == 0) {
+            out << "no attributable overrun observed; failure risk upper bound " << num(cuts.upper)
+                << " per landing.</p>\n";
+            continue;
+        }
+        out << cuts.cut_set_count << " cut sets; ";
+        if (campaign.mode == CampaignMode::monte_carlo)
+            out << "their contributions, post-stratified by fault combination, sum to " << num(cuts.estimate)
+                << " (upper bound " << num(cuts.upper) << ") per landing; the failure risk above is the plain k/n";
+        else
+            out << "failure risk " << num(cuts.estimate) << " (upper bound " << num(cuts.upper) << ") per landing";
+        out << ".</p>\n<table><tr><th>rank</th><th>combination</th>"
+               "<th>P(combination)</th><th>runs</th><th>attributable overruns</th><th>conditional</th>"
+               "<th>contribution</th><th>cumulative share</th></tr>";
+        for (long k = 0; k < cuts.cut_set_count; ++k) {
+            const CutSet& cut = cuts.combinations[static_cast<std::size_t>(k)];
+            out << "<tr><td class=n>" << k + 1 << "</td><td>" << xml_escape(cut.label)
+                << (cut.minimal ? "" : " <span class=dim>(not minimal: a sub-combination already causes it)</span>")
+                << "</td><td class=n>" << num(cut.weight) << "</td><td class=n>" << cut.trials << "</td><td class=n>"
+                << cut.events << "</td><td class=n>" << interval(cut.conditional) << "</td><td class=n>"
+                << num(cut.contribution) << "</td><td class=n>" << num(100 * cut.cumulative_share, 3) << " %</td></tr>";
+        }
+        out << "</table>\n";
+    }
+}
+
 void write_statistics(std::ostream& out, const Campaign& campaign, const CampaignStatistics& s) {
     out << "<h2 id=statistics>Statistics per configuration</h2>\n<table><tr><th></th>";
     for (const auto& c : s.configurations) out << "<th>" << config_id(c.configuration) << "</th>";
@@ -139,24 +178,42 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
     row("overrun (ended past the runway)", [](const ConfigurationStatistics& c) { return std::to_string(c.overrun_terminated); });
     row("not stopped at t_max", [](const ConfigurationStatistics& c) { return std::to_string(c.not_stopped); });
     row("numerical failures", [](const ConfigurationStatistics& c) { return std::to_string(c.numerical_failures); });
+    row("censored (no stop: ended past the runway, at t_max or failed)",
+        [](const ConfigurationStatistics& c) { return std::to_string(c.stop_distance_m.censored); });
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
-             {"mean", &DistributionSummary::mean}, {"sd", &DistributionSummary::sd}, {"P50", &DistributionSummary::p50},
-             {"P90", &DistributionSummary::p90}, {"P95", &DistributionSummary::p95}, {"P99", &DistributionSummary::p99},
-             {"P99.9", &DistributionSummary::p999}, {"max", &DistributionSummary::max}})
-        row("stop distance " + label + " (m)", [&](const ConfigurationStatistics& c) { return num(c.stop_distance_m.*pick); });
+             {"mean", &DistributionSummary::mean}, {"sd", &DistributionSummary::sd}})
+        row("stop distance " + label + " (m)", [&](const ConfigurationStatistics& c) {
+            return num(c.stop_distance_m.*pick) + (c.stop_distance_m.moments_censored() ? " <span class=dim>(with censored runs)</span>" : "");
+        });
+    for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
+             {"P50", &DistributionSummary::p50}, {"P90", &DistributionSummary::p90}, {"P95", &DistributionSummary::p95},
+             {"P99", &DistributionSummary::p99}, {"P99.9", &DistributionSummary::p999}, {"max", &DistributionSummary::max}})
+        row("stop distance " + label + " (m)",
+            [&](const ConfigurationStatistics& c) { return order_statistic(c.stop_distance_m, c.stop_distance_m.*pick); });
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
              {"P50", &DistributionSummary::p50}, {"P99", &DistributionSummary::p99}, {"min", &DistributionSummary::min}})
         row("median brake pressure " + label + " (MPa)",
             [&](const ConfigurationStatistics& c) { return num(c.brake_pressure_median_pa.*pick * 1e-6); });
     row("P(overrun) per landing", [](const ConfigurationStatistics& c) { return interval(c.overrun); });
     row("performance risk P(overrun, no fault)", [](const ConfigurationStatistics& c) { return interval(c.performance_overrun); });
-    row("failure risk P(overrun, ≥ 1 fault)", [](const ConfigurationStatistics& c) { return interval(c.failure_overrun); });
-    out << "</table>\n<p class=dim>Intervals: " << num(campaign.confidence * 100, 3) << " %, "
+    row("failure risk P(attributable overrun)", [](const ConfigurationStatistics& c) { return interval(c.failure_overrun); });
+    row("P(overrun, ≥ 1 fault) <span class=dim>(what a crew sees; not the failure condition)</span>",
+        [](const ConfigurationStatistics& c) { return interval(c.overrun_with_faults); });
+    row("twins simulated <span class=dim>(their share of integrator steps)</span>", [](const ConfigurationStatistics& c) {
+        const double share = c.twins.run_steps > 0 ? static_cast<double>(c.twins.simulated_steps) /
+                                                         static_cast<double>(c.twins.run_steps)
+                                                   : 0.0;
+        return std::to_string(c.twins.simulated) + " <span class=dim>(" + num(100 * share, 3) + " %)</span>";
+    });
+    out << "</table>\n<p>An overrun is <em>attributable</em> to the faults when the same landing (same inputs, same "
+           "configuration) without any fault, its twin, stops on the runway; the failure risk and the hazard classes "
+           "count only attributable outcomes.</p>\n<p class=dim>Intervals: " << num(campaign.confidence * 100, 3) << " %, "
         << (s.configurations.empty() ? "" : s.configurations.front().overrun.method)
         << (campaign.mode == CampaignMode::stratified ? "; residual mass of combinations not enumerated " +
                                                             num(s.residual_mass) + " (added to every upper bound)"
                                                       : "")
-        << ". Runs that did not stop count as overruns.</p>\n";
+        << ". Runs that did not stop count as overruns; a stop-distance statistic marked ≥ is a lower bound, because "
+           "runs that did not stop (censored at the distance where they ended) reach it.</p>\n";
 
     out << "<h3>Hazard classification (failure conditions, per flight hour)</h3>\n<table><tr><th>configuration</th>"
            "<th>class</th><th>outcome</th><th>per flight hour</th><th>upper bound</th><th>band</th><th>result</th></tr>";
@@ -172,17 +229,24 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
     for (const auto& c : s.configurations)
         for (const auto& f : c.single_failures)
             out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << f.fault << "</td><td class=n>" << f.runs
-                << "</td><td class=n>" << num(f.worst_stop_distance_m) << "</td><td class=n>" << num(f.reference_m)
-                << "</td><td class=n>" << num(f.worst_ratio, 3) << "</td><td>"
+                << "</td><td class=n>" << (f.worst_censored ? "≥ " : "") << num(f.worst_stop_distance_m)
+                << (f.worst_censored ? " <span class=dim>(did not stop)</span>" : "") << "</td><td class=n>"
+                << num(f.reference_m) << "</td><td class=n>" << (f.worst_censored ? "≥ " : "") << num(f.worst_ratio, 3)
+                << "</td><td>"
                 << (f.runs == 0 ? "no runs" : f.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>")
                 << "</td></tr>";
     out << "</table>\n<h3>Per-fault breakdown</h3>\n<table><tr><th>configuration</th><th>fault</th><th>runs with it</th>"
-           "<th>overruns</th><th>P(overrun | present)</th></tr>";
+           "<th>overruns</th><th>P(overrun | present)</th><th>attributable overruns</th>"
+           "<th>P(attributable overrun | present)</th></tr>";
     for (const auto& c : s.configurations)
         for (const auto& f : c.faults)
-            out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << f.fault << "</td><td class=n>" << f.runs_with
-                << "</td><td class=n>" << f.overruns << "</td><td class=n>" << interval(f.conditional) << "</td></tr>";
+            out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << f.fault
+                << (f.acts ? "" : " <span class=dim>(inert in this configuration)</span>") << "</td><td class=n>"
+                << f.runs_with << "</td><td class=n>" << f.overruns << "</td><td class=n>" << interval(f.conditional)
+                << "</td><td class=n>" << f.attributable_overruns << "</td><td class=n>"
+                << interval(f.attributable_conditional) << "</td></tr>";
     out << "</table>\n";
+    write_cut_sets(out, campaign, s);
     if (!s.comparisons.empty()) {
         out << "<h3>Paired comparison of configurations (common random numbers)</h3>\n<table><tr><th>A</th><th>B</th>"
                "<th>mean stop-distance difference A − B (m)</th><th>only A overruns</th><th>only B overruns</th>"
@@ -201,13 +265,17 @@ void write_plots(std::ostream& out, const Campaign& campaign, const CampaignStat
     out << "<h2 id=plots>Plots</h2>\n<div class=plots>\n";
     for (std::size_t c = 0; c < s.configurations.size(); ++c) {
         std::vector<double> distances, pressures;
+        long censored = 0;
         for (const Row& row : rows[c]) {
-            distances.push_back(row.stop_distance_m);
+            if (row.censored) ++censored;
+            else distances.push_back(row.stop_distance_m);
             if (!std::isnan(row.brake_pressure_median_pa)) pressures.push_back(row.brake_pressure_median_pa * 1e-6);
         }
         const std::string id = config_id(s.configurations[c].configuration);
-        out << histogram({"Stop distance, " + id + " (runs)", {"stop distance from touchdown (m)"}, {"runs"}}, distances,
-                         40, campaign.runway_length_m, "runway end")
+        const std::string not_shown = censored ? "; " + std::to_string(censored) + " did not stop, not shown" : "";
+        out << histogram({"Stop distance, " + id + " (runs that stopped" + not_shown + ")",
+                          {"stop distance from touchdown (m)"}, {"runs"}},
+                         distances, 40, campaign.runway_length_m, "runway end")
             << '\n'
             << histogram({"Median brake pressure while anti-skid is on, " + id, {"brake pressure (MPa)"}, {"runs"}},
                          pressures, 30)
@@ -228,13 +296,13 @@ void write_plots(std::ostream& out, const Campaign& campaign, const CampaignStat
         curves.push_back(curve);
         bands.push_back(band);
     }
-    out << line_plot({"Exceedance of stop distance P(D > d)", {"stop distance d (m)"}, {"probability per landing", true}},
+    out << line_plot({"Exceedance of stop distance P(D > d) (runs that did not stop exceed every d)", {"stop distance d (m)"}, {"probability per landing", true}},
                      curves, bands, true)
         << '\n';
     std::vector<std::string> categories;
     std::vector<Series> groups;
     for (const auto& c : s.configurations) categories.push_back(config_id(c.configuration));
-    Series upper{"P(overrun) upper bound", {}, {}}, failure{"failure risk upper bound", {}, {}};
+    Series upper{"P(overrun) upper bound", {}, {}}, failure{"failure risk (attributable) upper bound", {}, {}};
     for (const auto& c : s.configurations) {
         upper.y.push_back(c.overrun.ci_high);
         failure.y.push_back(c.failure_overrun.ci_high);
@@ -287,7 +355,12 @@ void write_worst_runs(std::ostream& out, const Campaign& campaign, const std::ve
                           num(record.faults[f].onset_s) + " s";
         out << "<h3>Run " << w.row->run << ", " << config_id(configuration)
             << (campaign.mode == CampaignMode::stratified ? ", stratum " + stratum : "") << ": "
-            << num(w.row->stop_distance_m) << " m, " << status_name(w.row->status) << "</h3>\n<p>Faults: "
+            << (w.row->censored ? "≥ " : "") << num(w.row->stop_distance_m) << " m, " << status_name(w.row->status)
+            << "</h3>\n<p>Fault-free twin: "
+            << (std::isnan(w.row->twin_stop_distance_m) ? std::string("not needed")
+                                                        : num(w.row->twin_stop_distance_m) + " m")
+            << (w.row->attribution == Attribution::none ? "" : "; attributable " + std::string(attribution_name(w.row->attribution)))
+            << ". Faults: "
             << (faults.empty() ? "none" : xml_escape(faults)) << ". Replay: <code>" << xml_escape(command)
             << "</code></p>\n<div class=plots>\n"
             << line_plot({"Speeds", {"time (s)"}, {"speed (m/s)"}},

@@ -68,13 +68,16 @@ std::vector<SingleFailureCheck> single_failure_checks(const Campaign& campaign, 
             ++check.runs;
             const double reference = std::isnan(row.twin_stop_distance_m) ? fault_free_distance_m : row.twin_stop_distance_m;
             const double ratio = row.stop_distance_m / reference;
-            if (ratio > check.worst_ratio) {
+            // A run that did not stop is worse than any stop, whatever its end point.
+            const bool worse = row.censored != check.worst_censored ? row.censored : ratio > check.worst_ratio;
+            if (worse) {
                 check.worst_ratio = ratio;
                 check.worst_stop_distance_m = row.stop_distance_m;
                 check.reference_m = reference;
+                check.worst_censored = row.censored;
             }
         }
-        check.holds = check.worst_ratio <= 2.0;
+        check.holds = !check.worst_censored && check.worst_ratio <= 2.0;
         checks.push_back(check);
     }
     return checks;

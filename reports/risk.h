@@ -43,7 +43,8 @@ struct SingleFailureCheck {
     double worst_stop_distance_m = 0;
     double reference_m = 0;           ///< fault-free distance it is compared with
     double worst_ratio = 0;           ///< worst stop distance / reference
-    bool holds = true;                ///< worst_ratio ≤ 2
+    bool worst_censored = false;      ///< the worst run did not stop: its distance and ratio are lower bounds
+    bool holds = true;                ///< the worst run stopped, with worst_ratio ≤ 2
     std::string method;
 };
 

@@ -105,6 +105,10 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                                 {"minimal", cut.minimal}});
         }
         cj["cut_sets"] = cut_sets;
+        cj["cut_sets_total"] = {{"estimate", c.cut_sets.estimate},
+                                {"upper", c.cut_sets.upper},
+                                {"unsampled_mass", c.cut_sets.unsampled_mass},
+                                {"method", c.cut_sets.method}};
         Json faults = Json::array();
         for (const FaultBreakdown& f : c.faults)
             faults.push_back({{"fault", f.fault},
@@ -144,6 +148,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                                {"worst_stop_distance_m", f.worst_stop_distance_m},
                                {"reference_m", f.reference_m},
                                {"worst_ratio", f.worst_ratio},
+                               {"worst_censored", f.worst_censored},
                                {"holds", f.holds},
                                {"method", f.method}});
         cj["single_failures"] = singles;

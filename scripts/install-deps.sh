@@ -12,6 +12,7 @@ packages=(
   openmpi-bin libopenmpi-dev   # mpirun -np N isbs run …
   chromium        # renders report.html in the tests
   time            # /usr/bin/time for bench/memory.sh
+  python3 libxml2-utils   # the fault-tree test: xmllint against the Open-PSA schema
 )
 
 missing=()

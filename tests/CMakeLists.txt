@@ -8,6 +8,7 @@ target_link_libraries(isbs_test_main PUBLIC Catch2::Catch2)
 add_executable(isbs_tests
   cli_runner.cpp
   test_analytic.cpp
+  test_attribution.cpp
   test_campaign_errors.cpp
   test_campaigns.cpp
   test_cli_errors.cpp
@@ -29,6 +30,7 @@ add_executable(isbs_tests
   test_risk.cpp
   test_scenarios.cpp
   test_shards.cpp
+  test_stop_distance_bound.cpp
   test_sizing.cpp
   test_svg_plot.cpp)
 target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core
@@ -60,3 +62,10 @@ if(ISBS_WITH_MPI)
                    ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/determinism.toml
                    ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/estimators.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
 endif()
+
+# fault_trees.xml validates against SCRAM's Open-PSA schema and its top events equal the
+# summary's failure risk, in stratified and importance-sampling mode.
+foreach(campaign attribution attribution-importance)
+  add_test(NAME fault-trees-${campaign}
+           COMMAND bash -c "$<TARGET_FILE:isbs> run ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${campaign}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${campaign} --threads 2 > /dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_trees_match_summary.py ${CMAKE_CURRENT_BINARY_DIR}/${campaign} ${PROJECT_SOURCE_DIR}/../shared/reference/open-psa-mef-input.rng")
+endforeach()
