@@ -13,8 +13,10 @@ for np in 2 3; do
   "${mpi[@]}" -np $np "$isbs" run "$campaign" --out np$np --threads 1 >/dev/null 2>&1
   cmp single/runs.csv np$np/runs.csv
   cmp single/junit.xml np$np/junit.xml
+  cmp single/cutsets.csv np$np/cutsets.csv
+  cmp single/fault_trees.xml np$np/fault_trees.xml
   diff <(strip single/summary.json) <(strip np$np/summary.json)
-  echo "mpirun -np $np: same runs.csv, junit.xml and summary.json as one process"
+  echo "mpirun -np $np: same runs.csv, junit.xml, cutsets.csv, fault_trees.xml and summary.json as one process"
 done
 # Interrupt rank 0 once the first block is in the checkpoint, then resume.
 "$isbs" run "$long" --out long >/dev/null 2>&1

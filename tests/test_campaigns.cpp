@@ -43,7 +43,7 @@ std::string without_provenance(const std::string& summary_path) {
 }  // namespace
 
 TEST_CASE("campaign outputs are byte-identical on 1, 2 and 4 threads", "[campaigns][determinism]") {
-    std::string csv[3], summary[3];
+    std::string csv[3], summary[3], cut_sets[3], fault_trees[3];
     int i = 0;
     for (const int threads : {1, 2, 4}) {
         const std::string dir = isbs::test::make_temp_dir();
@@ -53,6 +53,8 @@ TEST_CASE("campaign outputs are byte-identical on 1, 2 and 4 threads", "[campaig
         REQUIRE(run.exit_code == 0);
         csv[i] = isbs::test::read_text(dir + "/out/runs.csv");
         summary[i] = without_provenance(dir + "/out/summary.json");
+        cut_sets[i] = isbs::test::read_text(dir + "/out/cutsets.csv");
+        fault_trees[i] = isbs::test::read_text(dir + "/out/fault_trees.xml");
         CHECK_FALSE(std::filesystem::exists(dir + "/out/checkpoint.bin"));
         ++i;
     }
@@ -61,6 +63,11 @@ TEST_CASE("campaign outputs are byte-identical on 1, 2 and 4 threads", "[campaig
     CHECK(csv[2] == csv[0]);
     CHECK(summary[1] == summary[0]);
     CHECK(summary[2] == summary[0]);
+    REQUIRE(cut_sets[0].find("pump-shaft-shear") != std::string::npos);
+    for (int k = 1; k < 3; ++k) {
+        CHECK(cut_sets[k] == cut_sets[0]);
+        CHECK(fault_trees[k] == fault_trees[0]);
+    }
 }
 
 TEST_CASE("an interrupted campaign resumes to the same bytes as an uninterrupted one", "[campaigns][resume]") {

@@ -36,7 +36,8 @@ void check_merge_equals_single(const std::string& campaign, int shards) {
     CHECK(read_text(dir + "/merged/runs.csv") == read_text(dir + "/whole/runs.csv"));
     CHECK(without_provenance(read_text(dir + "/merged/summary.json")) ==
           without_provenance(read_text(dir + "/whole/summary.json")));
-    CHECK(read_text(dir + "/merged/junit.xml") == read_text(dir + "/whole/junit.xml"));
+    for (const char* file : {"/junit.xml", "/cutsets.csv", "/fault_trees.xml"})
+        CHECK(read_text(dir + "/merged" + file) == read_text(dir + "/whole" + file));
     CHECK(report_without_provenance(read_text(dir + "/merged/report.html")) ==
           report_without_provenance(read_text(dir + "/whole/report.html")));
 }
