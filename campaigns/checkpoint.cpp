@@ -11,7 +11,7 @@
 namespace isbs {
 namespace {
 
-constexpr char kMagic[8] = {'I', 'S', 'B', 'S', 'C', 'K', 'P', '1'};
+constexpr char kMagic[8] = {'I', 'S', 'B', 'S', 'C', 'K', 'P', '2'};  // 2: records carry a twin and a checksum
 
 void put_u64(unsigned char* at, std::uint64_t value) {
     for (int i = 0; i < 8; ++i) at[i] = static_cast<unsigned char>(value >> (8 * i));
@@ -59,9 +59,14 @@ Checkpoint::Checkpoint(std::string path, const std::string& campaign_hash, std::
         if (fd_ < 0) throw InputError({path_, 0, "--resume"}, "no checkpoint to resume from");
         unsigned char existing[kHeaderBytes] = {};
         read_all(fd_, existing, kHeaderBytes, 0);
-        if (std::memcmp(existing, header, kHeaderBytes) != 0)
-            throw InputError({path_, 0, "--resume"},
-                             "the checkpoint belongs to another campaign (file, seed or settings changed)");
+        const char* why = nullptr;
+        if (std::memcmp(existing, kMagic, sizeof kMagic) != 0)
+            why = "not an isbs record file of this version (its header is damaged, or it is something else)";
+        else if (std::memcmp(existing + 8, header + 8, 16) != 0)
+            why = "its records belong to another campaign (file, seed or settings changed)";
+        else if (std::memcmp(existing + 24, header + 24, kHeaderBytes - 24) != 0)
+            why = "its header does not match this campaign's record layout (a damaged header)";
+        if (why) throw InputError({path_, 0, ""}, why);
     } else {
         fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0644);
         if (fd_ < 0) throw std::runtime_error("cannot create the checkpoint " + path_ + ": " + std::strerror(errno));

@@ -4,7 +4,7 @@
 // thread) and read back in index order. A slot that was never finished carries no
 // marker, so an interrupted campaign loses only the runs that were in flight.
 //
-// Layout: a 64-byte header (magic "ISBSCKP1", the campaign hash as 16 hex digits,
+// Layout: a 64-byte header (magic "ISBSCKP2", the campaign hash as 16 hex digits,
 // record length and slot count as little-endian uint64, zero padding), then the
 // slots, each `record_length` native doubles.
 

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "outcomes.h"
+#include "record_reader.h"
 #include "run.h"
 #include "sampler.h"
 #include "stop_distance_bound.h"
@@ -117,7 +118,9 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
                 checkpoint.read(static_cast<std::size_t>(item) * static_cast<std::size_t>(configurations) +
                                     static_cast<std::size_t>(c),
                                 slot);
-                all = context.codec.decode(slot, scratch);
+                all = read_slot(campaign, context.strata, context.codec, slot,
+                                {checkpoint.path(), static_cast<int>(item / campaign.runs), item % campaign.runs, c},
+                                scratch);
                 if (all && is_overrun(campaign, scratch)) ++overruns;
             }
             finished[static_cast<std::size_t>(item)] = all ? 1 : 0;

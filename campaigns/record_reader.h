@@ -1,18 +1,37 @@
 #pragma once
-// Reads a campaign's finished records back in index order: stratum by stratum,
-// run by run, configuration by configuration.
+// Reads a campaign's finished records back: every record is checked (its checksum,
+// and every field against the campaign and the slot it sits in) before anything
+// uses it, so that a corrupted file is named, never counted.
 
 #include <functional>
+#include <span>
+#include <string>
 
 #include "campaign.h"
 #include "checkpoint.h"
 #include "run_record.h"
+#include "strata.h"
 
 namespace isbs {
 
-/// Calls `visit` for every record of runs [0, runs_done) in index order, with the
-/// stratified twins filled in from the no-fault stratum; throws
-/// std::runtime_error naming the first missing record.
+/// Where a slot sits: the (stratum, run, configuration) it must hold, and its file.
+struct SlotAddress {
+    const std::string& file;
+    int stratum;
+    long run;
+    int configuration;
+};
+
+/// Decodes the slot's doubles into `record`: false when it was never finished;
+/// InputError naming the file, the record and the field when it is corrupt or holds
+/// a record that does not belong there.
+bool read_slot(const Campaign& campaign, const std::vector<Stratum>& strata, const RecordCodec& codec,
+               std::span<const double> slot, const SlotAddress& address, RunRecord& record);
+
+/// Calls `visit` for every record of runs [0, runs_done) in index order: stratum by
+/// stratum, run by run, configuration by configuration, with the stratified twins
+/// filled in from the no-fault stratum; InputError naming the first missing or
+/// corrupt record.
 void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done,
                      const std::function<void(const RunRecord&)>& visit);
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -50,11 +51,14 @@ struct RunRecord {
     TwinOutcome twin;
 };
 
-/// A per-run result field: its column name and how to read and write it as a double.
+/// A per-run result field: its column name, how to read and write it as a double,
+/// and which values a record may hold in it.
 struct ResultField {
+    enum class Values { finite, optional_finite, flag, status };  ///< optional: NaN is null
     std::string_view name;
     double (*get)(const RunRecord&);
     void (*set)(RunRecord&, double);
+    Values values = Values::finite;
 };
 
 std::string_view twin_source_name(TwinSource source);
@@ -62,19 +66,28 @@ std::string_view twin_source_name(TwinSource source);
 /// The result columns of runs.csv and of the checkpoint, in order.
 std::span<const ResultField> result_fields();
 
-/// Fixed-length encoding of records with `inputs` inputs and `faults` faults.
+/// Fixed-length encoding of records with `inputs` inputs and `faults` faults: the
+/// fields, a CRC-32C of their bytes, and a marker written last.
 class RecordCodec {
 public:
     RecordCodec(std::size_t inputs, std::size_t faults);
 
-    std::size_t length() const { return length_; }  ///< doubles per record, marker included
+    std::size_t length() const { return length_; }  ///< doubles per record, checksum and marker included
     void encode(const RunRecord& record, std::span<double> slot) const;
-    /// False if the slot holds no finished record (no marker).
-    bool decode(std::span<const double> slot, RunRecord& record) const;
+
+    enum class Slot { empty, finished, corrupt };
+    /// `empty`: never finished (no marker). `finished`: decoded into `record`.
+    /// `corrupt`: a value no encoder writes; `defect` (when given) names the field and
+    /// the reason. The checksum is checked apart (checksum_matches), after the
+    /// campaign's own checks have had the chance to name a field.
+    Slot decode(std::span<const double> slot, RunRecord& record, std::string* defect = nullptr) const;
+    /// True when a finished slot's checksum matches its fields' bytes.
+    bool checksum_matches(std::span<const double> slot) const;
 
 private:
     static constexpr std::size_t kPerFault = 6;
     static constexpr std::size_t kTwinFields = 4;  // source, status, stop distance, integrator steps
+    static constexpr std::size_t kTrailer = 2;     // checksum, marker
     std::size_t inputs_, faults_, length_;
 };
 

@@ -9,6 +9,7 @@
 #include "campaign_outputs.h"
 #include "commands.h"
 #include "engine.h"
+#include "record_reader.h"
 #include "input_error.h"
 #include "run_record.h"
 #include "shard.h"
@@ -32,23 +33,45 @@ int run_merge(const MergeOptions& options) {
     check_shard_cover(campaign, shards);
 
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const auto strata = static_cast<int>(campaign_strata(campaign).size());
+    const std::vector<Stratum> all_strata = campaign_strata(campaign);
+    const auto strata = static_cast<int>(all_strata.size());
     const std::size_t configurations = campaign.configurations.size();
     const std::size_t slots = static_cast<std::size_t>(strata) * static_cast<std::size_t>(campaign.runs) * configurations;
+    // Every shard's every record is checked (and a shard that lacks one named) before
+    // anything is written.
+    std::vector<std::unique_ptr<Checkpoint>> sources;
+    RunRecord scratch;
+    for (const auto& [dir, manifest] : shards) {
+        const std::string file = dir + "/records.bin";
+        sources.push_back(std::make_unique<Checkpoint>(file, campaign.file_hash, codec.length(), slots, true));
+        std::vector<double> slot(codec.length());
+        for (int s = 0; s < strata; ++s)
+            for (long run = manifest.run_begin; run < manifest.run_end; ++run)
+                for (std::size_t c = 0; c < configurations; ++c) {
+                    sources.back()->read(record_slot(campaign, s, run, static_cast<int>(c)), slot);
+                    if (!read_slot(campaign, all_strata, codec, slot, {file, s, run, static_cast<int>(c)}, scratch))
+                        throw InputError({file, 0, ""}, "an unfinished shard: it lacks run " + std::to_string(run) +
+                                                            " of stratum " + all_strata[static_cast<std::size_t>(s)].label +
+                                                            " (finish it with isbs run --shard … --resume)");
+                }
+    }
     std::filesystem::create_directories(options.out);
     const std::string records_path = options.out + "/records.bin";
-    {
+    try {
         Checkpoint merged(records_path + ".partial", campaign.file_hash, codec.length(), slots, false);
-        for (const auto& [dir, manifest] : shards) {
-            const Checkpoint shard(dir + "/records.bin", campaign.file_hash, codec.length(), slots, true);
+        for (std::size_t k = 0; k < shards.size(); ++k) {
+            const ShardManifest& manifest = shards[k].second;
             const auto runs = static_cast<std::size_t>(manifest.run_end - manifest.run_begin);
             std::vector<double> block(runs * configurations * codec.length());
             for (int s = 0; s < strata; ++s) {
                 const std::size_t first = record_slot(campaign, s, manifest.run_begin, 0);
-                shard.read_many(first, runs * configurations, block);
+                sources[k]->read_many(first, runs * configurations, block);
                 merged.write(first, block);
             }
         }
+    } catch (...) {
+        std::filesystem::remove(records_path + ".partial");
+        throw;
     }
     std::filesystem::rename(records_path + ".partial", records_path);
     const Checkpoint records(records_path, campaign.file_hash, codec.length(), slots, true);

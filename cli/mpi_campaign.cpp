@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "record_reader.h"
 #include "run_record.h"
 #include "strata.h"
 
@@ -33,13 +34,15 @@ Layout layout_of(const Campaign& campaign) {
 /// True when every record of runs [begin, end) is already in the checkpoint.
 bool block_finished(const Campaign& campaign, const Checkpoint& checkpoint, const Layout& layout, long begin, long end) {
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
+    const std::vector<Stratum> strata = campaign_strata(campaign);
     std::vector<double> slot(layout.length);
     RunRecord scratch;
     for (int s = 0; s < layout.strata; ++s)
         for (long run = begin; run < end; ++run)
             for (std::size_t c = 0; c < layout.configurations; ++c) {
                 checkpoint.read(record_slot(campaign, s, run, static_cast<int>(c)), slot);
-                if (!codec.decode(slot, scratch)) return false;
+                if (!read_slot(campaign, strata, codec, slot, {checkpoint.path(), s, run, static_cast<int>(c)}, scratch))
+                    return false;
             }
     return true;
 }

@@ -24,6 +24,7 @@ add_executable(isbs_tests
   test_intervals.cpp
   test_parameters.cpp
   test_quantiles.cpp
+  test_record_integrity.cpp
   test_redundancy.cpp
   test_reference_scenarios.cpp
   test_report.cpp
@@ -64,8 +65,17 @@ if(ISBS_WITH_MPI)
 endif()
 
 # fault_trees.xml validates against SCRAM's Open-PSA schema and its top events equal the
-# summary's failure risk, in stratified and importance-sampling mode.
+# summary's failure risk, in stratified and importance-sampling mode. The schema is a
+# reference file of the workplace (../shared/reference beside the checkout); it is
+# not copied into the project.
+find_file(ISBS_MEF_SCHEMA open-psa-mef-input.rng
+          PATHS ${PROJECT_SOURCE_DIR}/../shared/reference /work/shared/reference NO_DEFAULT_PATH
+          DOC "the Open-PSA MEF RELAX NG schema (SCRAM's share/input.rng)")
+if(NOT ISBS_MEF_SCHEMA)
+  message(WARNING "open-psa-mef-input.rng not found: the fault-tree tests will fail until ISBS_MEF_SCHEMA is set")
+  set(ISBS_MEF_SCHEMA ${PROJECT_SOURCE_DIR}/../shared/reference/open-psa-mef-input.rng)
+endif()
 foreach(campaign attribution attribution-importance)
   add_test(NAME fault-trees-${campaign}
-           COMMAND bash -c "$<TARGET_FILE:isbs> run ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${campaign}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${campaign} --threads 2 > /dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_trees_match_summary.py ${CMAKE_CURRENT_BINARY_DIR}/${campaign} ${PROJECT_SOURCE_DIR}/../shared/reference/open-psa-mef-input.rng")
+           COMMAND bash -c "$<TARGET_FILE:isbs> run ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${campaign}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${campaign} --threads 2 > /dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_trees_match_summary.py ${CMAKE_CURRENT_BINARY_DIR}/${campaign} ${ISBS_MEF_SCHEMA}")
 endforeach()
