@@ -367,6 +367,17 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
         if (criterion.stratum != "no-fault" && criterion.stratum != "all")
             throw InputError(at(context, *node, prefix + ".stratum"), "unknown stratum '" + criterion.stratum +
                                                                           "' (strata: all, no-fault)");
+        // Only the distributions and P(overrun) are taken over a selection of runs.
+        if (probability ? criterion.metric != "overrun_probability" : !is_statistic_metric(criterion.metric))
+            throw InputError(at(context, *node, prefix + ".stratum"),
+                             criterion.metric + " takes no stratum (stratum applies to overrun_probability and the "
+                                                "stop_distance_* and brake_pressure_* statistics)");
+        if (criterion.stratum == "no-fault")
+            for (std::size_t f = 0; f < c.faults.size(); ++f)
+                if (c.faults[f].probability == 1.0)
+                    throw InputError(at(context, *node, prefix + ".stratum"),
+                                     "no landing is fault-free: faults[" + std::to_string(f + 1) + "] (" +
+                                         c.faults[f].name + ") has probability 1");
     }
     if (const toml::node* node = t.get("configuration")) {
         try {

@@ -35,7 +35,8 @@ void print_summary(const Campaign& campaign, const CampaignStatistics& s, const 
                   << c.stop_distance_m.p99 << " m, " << c.numerical_failures << " numerical failures\n";
     for (const auto& r : s.criteria)
         std::cout << (r.holds ? "PASS " : "FAIL ") << r.criterion->name << " ["
-                  << configuration_info(r.configuration).id << "]: " << r.criterion->metric << " = " << r.value
+                  << configuration_info(r.configuration).id << "]: " << r.criterion->metric << " = "
+                  << (r.undefined.empty() ? format_number(r.value) : r.undefined)
                   << (r.bound ? " (bound " + format_number(*r.bound) + ")" : "")
                   << (r.criterion->max ? " <= " + format_number(*r.criterion->max) : "")
                   << (r.criterion->min ? " >= " + format_number(*r.criterion->min) : "") << '\n';

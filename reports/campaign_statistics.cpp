@@ -74,7 +74,7 @@ double metric_statistic(const DistributionSummary& s, std::string_view stat) {
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
                          const ConfigurationStatistics& stats,
                          const Criterion& criterion) {
-    CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true};
+    CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true, ""};
     const std::string& m = criterion.metric;
     const bool no_fault = criterion.stratum == "no-fault";
     const double per = criterion.per == CriterionPer::flight_hour ? 1.0 / campaign.flight_hours : 1.0;
@@ -106,6 +106,14 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
                                                 : (no_fault ? stats.no_fault_brake_pressure_median_pa
                                                             : stats.brake_pressure_median_pa);
         result.value = metric_statistic(s, stat);
+        // A statistic over no run, or one the runs cannot define, fails: it never passes as 0.
+        if (s.n == 0) result.undefined = "no runs in " + (no_fault ? std::string("stratum no-fault") : "the campaign");
+        else if (std::isnan(result.value)) result.undefined = "undefined over " + std::to_string(s.n) + " run(s)";
+        if (!result.undefined.empty()) {
+            result.value = std::nan("");
+            result.holds = false;
+            return result;
+        }
     }
     if (criterion.max) result.holds = result.holds && result.value <= *criterion.max;
     if (criterion.min) result.holds = result.holds && result.value >= *criterion.min;

@@ -100,6 +100,7 @@ struct CriterionResult {
     double value;             ///< the metric (per landing or per flight hour)
     std::optional<double> bound;  ///< the interval bound compared with the limit (probabilities)
     bool holds;
+    std::string undefined;    ///< why the value is undefined (then it fails), e.g. "no runs in stratum no-fault"
 };
 
 struct CampaignStatistics {

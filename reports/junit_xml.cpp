@@ -36,7 +36,7 @@ void write_junit_xml(std::ostream& out, const Campaign& campaign, const Campaign
             out << "/>\n";
             continue;
         }
-        std::string message = r.criterion->metric + " = " + format_number(r.value);
+        std::string message = r.criterion->metric + " = " + (r.undefined.empty() ? format_number(r.value) : r.undefined);
         if (r.bound) message += " (confidence bound " + format_number(*r.bound) + ")";
         if (r.criterion->max) message += ", limit max " + format_number(*r.criterion->max);
         if (r.criterion->min) message += ", limit min " + format_number(*r.criterion->min);

@@ -184,6 +184,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                 {"configuration", id(r.configuration)},
                 {"per", r.criterion->per == CriterionPer::flight_hour ? "flight-hour" : "landing"},
                 {"value", r.value}};
+        if (!r.undefined.empty()) cj["undefined"] = r.undefined;
         if (r.bound) cj["bound"] = *r.bound;
         if (r.criterion->max) cj["max"] = *r.criterion->max;
         if (r.criterion->min) cj["min"] = *r.criterion->min;

@@ -242,3 +242,50 @@ TEST_CASE("cli: a target half-width stops the campaign at the first block that r
     const std::string csv = isbs::test::read_text(dir + "/out/runs.csv");
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 129);
 }
+
+TEST_CASE("a criterion over no runs, or over a statistic the runs cannot define, fails and says why",
+          "[campaigns][criteria]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    // Every landing has the fault (p = 0.999, 3 runs): the no-fault selection is empty at run time.
+    std::ofstream(dir + "/empty.toml") << R"(
+[campaign]
+name = "empty"
+runs = 3
+seed = 2
+runway_length_m = 2500
+[set]
+"run.t_max" = 150
+[[faults]]
+id = "servo-leakage"
+probability = 0.999
+[[criteria]]
+name = "fault-free stops"
+metric = "stop_distance_p99_m"
+stratum = "no-fault"
+max = 2000
+[[criteria]]
+name = "spread of one run"
+metric = "stop_distance_sd_m"
+max = 100
+)";
+    const auto run = run_isbs("run empty.toml --out out", dir);
+    CHECK(run.exit_code == 1);
+    CHECK_THAT(run.out, Catch::Contains("FAIL fault-free stops [isbs]: stop_distance_p99_m = no runs in stratum no-fault"));
+    CHECK_THAT(isbs::test::read_text(dir + "/out/junit.xml"), Catch::Contains("no runs in stratum no-fault"));
+    std::ofstream(dir + "/one.toml") << R"(
+[campaign]
+name = "one"
+runs = 1
+seed = 2
+runway_length_m = 2500
+[set]
+"run.t_max" = 150
+[[criteria]]
+name = "spread of one run"
+metric = "stop_distance_sd_m"
+max = 100
+)";
+    const auto one = run_isbs("run one.toml --out out1", dir);
+    CHECK(one.exit_code == 1);
+    CHECK_THAT(one.out, Catch::Contains("stop_distance_sd_m = undefined over 1 run(s)"));
+}
