@@ -184,6 +184,13 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     return result;
 }
 
+Parameters run_plant(const Campaign& campaign, int stratum, long run) {
+    const std::vector<Stratum> strata = campaign_strata(campaign);
+    SampledRun sampled;
+    RunSampler(campaign).sample(strata[static_cast<std::size_t>(stratum)], run, sampled);
+    return prepare_plant(sampled.spec);
+}
+
 RunRecord replay_run(const Campaign& campaign, int stratum, long run, int configuration, TickObserver* observer) {
     const CampaignContext context(campaign);
     Worker worker;

@@ -53,6 +53,10 @@ std::size_t record_slot(const Campaign& campaign, int stratum, long run, int con
 /// Runs the campaign's missing runs into `checkpoint` (created or resumed by the caller).
 EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options);
 
+/// The true plant of (stratum, run): its sampled inputs, runway and latent faults (what
+/// a trace of the run is evaluated on).
+Parameters run_plant(const Campaign& campaign, int stratum, long run);
+
 /// Re-runs one (stratum, run) in one configuration: the record a campaign stores for it,
 /// with its twin as the records are read back (stratified: the no-fault stratum's run, re-run too).
 RunRecord replay_run(const Campaign& campaign, int stratum, long run, int configuration,

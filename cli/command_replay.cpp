@@ -57,8 +57,9 @@ int run_replay(const ReplayOptions& options) {
         record = replay_run(campaign, stratum, options.run, configuration);
     } else {
         AtomicFile file(options.trace_path);
-        // The trace's forces and flows are evaluated on the nominal plant of the scenario.
-        TraceWriter trace(file.stream(), campaign.scenario.parameters, options.trace_every);
+        // The trace's forces and flows are evaluated on the run's own plant (sampled inputs, runway, latent faults).
+        const Parameters plant = run_plant(campaign, stratum, options.run);
+        TraceWriter trace(file.stream(), plant, options.trace_every);
         record = replay_run(campaign, stratum, options.run, configuration, &trace);
         trace.finish();
         file.commit();

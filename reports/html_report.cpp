@@ -346,7 +346,8 @@ void write_worst_runs(std::ostream& out, const Campaign& campaign, const std::ve
         std::string command = "isbs replay " + campaign.file + " --run " + std::to_string(w.row->run) + " --config " +
                               config_id(configuration);
         if (campaign.mode == CampaignMode::stratified) command += " --stratum " + stratum;
-        TraceRecorder trace(campaign.scenario.parameters);
+        const Parameters plant = run_plant(campaign, w.row->stratum, w.row->run);  // its own sampled plant
+        TraceRecorder trace(plant);
         const RunRecord record =
             replay_run(campaign, w.row->stratum, w.row->run, static_cast<int>(w.configuration), &trace);
         std::string faults;

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -288,4 +290,37 @@ max = 100
     const auto one = run_isbs("run one.toml --out out1", dir);
     CHECK(one.exit_code == 1);
     CHECK_THAT(one.out, Catch::Contains("stop_distance_sd_m = undefined over 1 run(s)"));
+}
+
+TEST_CASE("a replayed run's trace is evaluated on the run's own sampled plant", "[campaigns][replay]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    std::ofstream(dir + "/radius.toml") << R"(
+[campaign]
+name = "radius"
+runs = 4
+seed = 9
+runway_length_m = 2500
+[set]
+"run.t_max" = 150
+[inputs]
+"wheel.radius" = { uniform = { min = 0.45, max = 0.50 } }
+)";
+    const auto replay = run_isbs("replay radius.toml --run 2 --trace t.csv --trace-every 50 --json", dir);
+    REQUIRE(replay.exit_code == 0);
+    const auto radius_at = replay.out.find("\"wheel.radius\": \"");
+    REQUIRE(radius_at != std::string::npos);
+    const double radius_m = std::stod(replay.out.substr(radius_at + 17));
+    REQUIRE(std::abs(radius_m - 0.56) > 0.05);  // far from the scenario's own 0.56 m
+    const auto rows = csv_rows(isbs::test::read_text(dir + "/t.csv"));
+    REQUIRE(rows.size() > 10);
+    const auto column = [&](const std::string& name) {
+        return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+    };
+    const std::size_t v = column("v_mps"), omega = column("omega_radps"), slip = column("slip");
+    REQUIRE(slip < rows[0].size());
+    for (std::size_t i = 5; i < rows.size(); ++i) {  // while rolling fast: s = (v − ωR) / v
+        const double speed = std::stod(rows[i][v]);
+        if (speed < 20) break;
+        CHECK(std::stod(rows[i][slip]) == Approx((speed - std::stod(rows[i][omega]) * radius_m) / speed).margin(1e-9));
+    }
 }
