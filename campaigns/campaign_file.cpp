@@ -72,8 +72,11 @@ const toml::node& required(const Context& context, const toml::table& table, con
 
 void read_campaign_table(const Context& context, const toml::table& t, Campaign& c) {
     c.name = text(context, required(context, t, "campaign", "name"), "campaign.name");
-    if (c.name.empty() || c.name.find('/') != std::string::npos)
-        throw InputError(at(context, *t.get("name"), "campaign.name"), "must be non-empty and contain no '/'");
+    // It names the output folder out/<name>: never a path of its own.
+    if (c.name.empty() || c.name == "." || c.name == ".." || c.name.find('/') != std::string::npos ||
+        c.name.find('\\') != std::string::npos)
+        throw InputError(at(context, *t.get("name"), "campaign.name"),
+                         "must be non-empty, not '.' or '..', and contain no '/' or '\\' (it names the output folder)");
     c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
     c.seed = static_cast<unsigned long long>(
         integer(context, required(context, t, "campaign", "seed"), "campaign.seed", 0, 9007199254740991LL));
@@ -201,6 +204,10 @@ void read_inputs(const Context& context, const toml::table& inputs, Campaign& c)
             if (input.distribution.kind == DistributionKind::categorical)
                 throw InputError(at(context, node, full), "a numeric parameter needs a numeric distribution");
             check_support(context, node, full, input.distribution, info.min_value, info.max_value, info.unit);
+            const Distribution& d = input.distribution;
+            if (info.whole_number && !(d.kind == DistributionKind::fixed && d.value == std::floor(d.value)))
+                throw InputError(at(context, node, full),
+                                 "takes whole numbers (" + std::string(info.unit) + "): give a fixed whole value");
         }
         c.inputs.push_back(std::move(input));
     }

@@ -22,7 +22,7 @@ void write_all(int fd, const void* data, std::size_t bytes, off_t offset, const 
     const auto* at = static_cast<const char*>(data);
     while (bytes > 0) {
         const ssize_t written = ::pwrite(fd, at, bytes, offset);
-        if (written <= 0) throw std::runtime_error("cannot write the checkpoint " + path + ": " + std::strerror(errno));
+        if (written <= 0) throw io_error("write the checkpoint", path);
         at += written;
         bytes -= static_cast<std::size_t>(written);
         offset += written;
@@ -69,7 +69,7 @@ Checkpoint::Checkpoint(std::string path, const std::string& campaign_hash, std::
         if (why) throw InputError({path_, 0, ""}, why);
     } else {
         fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0644);
-        if (fd_ < 0) throw std::runtime_error("cannot create the checkpoint " + path_ + ": " + std::strerror(errno));
+        if (fd_ < 0) throw InputError({path_, 0, ""}, std::string("cannot create the checkpoint: ") + std::strerror(errno));
         write_all(fd_, header, kHeaderBytes, 0, path_);
     }
 }

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <utility>
 
+#include "atomic_file.h"
+
 namespace isbs {
 namespace {
 
@@ -80,13 +82,6 @@ double clamp_to_truncation(const Distribution& d, double x) {
     return std::clamp(x, d.lower.value_or(-infinity), d.upper.value_or(infinity));
 }
 
-/// The shortest text that reads back as `x`, e.g. "5600", "0.15", "1e-06", "inf".
-std::string number_text(double x) {
-    char text[32];
-    const auto end = std::to_chars(text, text + sizeof text, x).ptr;
-    return std::string(text, end);
-}
-
 /// `x` to 12 significant digits, so a sum such as 0.9700000000000001 reads "0.97".
 std::string rounded_text(double x) {
     char text[32];
@@ -95,13 +90,13 @@ std::string rounded_text(double x) {
 }
 
 std::string truncation_text(const Distribution& d) {
-    return (d.lower ? "[" + number_text(*d.lower) : std::string("(-inf")) + ", " +
-           (d.upper ? number_text(*d.upper) + "]" : std::string("inf)"));
+    return (d.lower ? "[" + format_number(*d.lower) : std::string("(-inf")) + ", " +
+           (d.upper ? format_number(*d.upper) + "]" : std::string("inf)"));
 }
 
 Problem first_non_finite(std::initializer_list<std::pair<std::string_view, double>> named_numbers) {
     for (const auto& [name, x] : named_numbers) {
-        if (!std::isfinite(x)) return std::string(name) + " must be a finite number (it is " + number_text(x) + ")";
+        if (!std::isfinite(x)) return std::string(name) + " must be a finite number (it is " + format_number(x) + ")";
     }
     return std::nullopt;
 }
@@ -109,9 +104,9 @@ Problem first_non_finite(std::initializer_list<std::pair<std::string_view, doubl
 Problem range_problem(const Distribution& d) {
     if (auto problem = first_non_finite({{"min", d.min}, {"max", d.max}})) return problem;
     if (d.kind == DistributionKind::loguniform && !(d.min > 0.0)) {
-        return "loguniform min must be positive (it is " + number_text(d.min) + ")";
+        return "loguniform min must be positive (it is " + format_number(d.min) + ")";
     }
-    if (!(d.min < d.max)) return "min must be below max (min " + number_text(d.min) + ", max " + number_text(d.max) + ")";
+    if (!(d.min < d.max)) return "min must be below max (min " + format_number(d.min) + ", max " + format_number(d.max) + ")";
     return std::nullopt;
 }
 
@@ -119,12 +114,12 @@ Problem truncation_problem(const Distribution& d) {
     for (const auto& [name, bound] : {std::pair{"lower", d.lower}, std::pair{"upper", d.upper}}) {
         if (bound && !std::isfinite(*bound)) {
             return std::string("truncation ") + name + " bound must be a finite number (it is " +
-                   number_text(*bound) + ")";
+                   format_number(*bound) + ")";
         }
     }
     if (d.lower && d.upper && !(*d.lower < *d.upper)) {
-        return "truncation lower bound must be below upper bound (lower " + number_text(*d.lower) + ", upper " +
-               number_text(*d.upper) + ")";
+        return "truncation lower bound must be below upper bound (lower " + format_number(*d.lower) + ", upper " +
+               format_number(*d.upper) + ")";
     }
     if (!(probability_mass(standard_interval(d)) >= std::numeric_limits<double>::min())) {
         return "truncation to " + truncation_text(d) + " leaves no probability mass";
@@ -140,7 +135,7 @@ Problem normal_problem(const Distribution& d) {
                                          {is_normal ? "standard deviation" : "sigma", scale}})) {
         return problem;
     }
-    if (!(scale > 0.0)) return "standard deviation must be positive (it is " + number_text(scale) + ")";
+    if (!(scale > 0.0)) return "standard deviation must be positive (it is " + format_number(scale) + ")";
     return truncation_problem(d);
 }
 
@@ -156,7 +151,7 @@ Problem categorical_problem(const Distribution& d) {
         if (!seen.insert(name).second) return "category " + name + " is listed twice";
         const std::string weight_name = "weight of " + name;
         if (auto problem = first_non_finite({{weight_name, d.weights[i]}})) return problem;
-        if (d.weights[i] < 0.0) return weight_name + " must not be negative (it is " + number_text(d.weights[i]) + ")";
+        if (d.weights[i] < 0.0) return weight_name + " must not be negative (it is " + format_number(d.weights[i]) + ")";
     }
     const double total = std::accumulate(d.weights.begin(), d.weights.end(), 0.0);
     if (!(std::fabs(total - 1.0) <= categorical_sum_tolerance)) {
@@ -224,21 +219,21 @@ std::string describe(const Distribution& distribution) {
     const std::string truncation = d.lower || d.upper ? " on " + truncation_text(d) : "";
     switch (d.kind) {
         case DistributionKind::fixed:
-            return "fixed(" + number_text(d.value) + ")";
+            return "fixed(" + format_number(d.value) + ")";
         case DistributionKind::uniform:
-            return "uniform(min " + number_text(d.min) + ", max " + number_text(d.max) + ")";
+            return "uniform(min " + format_number(d.min) + ", max " + format_number(d.max) + ")";
         case DistributionKind::loguniform:
-            return "loguniform(min " + number_text(d.min) + ", max " + number_text(d.max) + ")";
+            return "loguniform(min " + format_number(d.min) + ", max " + format_number(d.max) + ")";
         case DistributionKind::normal:
-            return "normal(mean " + number_text(d.mean) + ", sd " + number_text(d.sd) + ")" + truncation;
+            return "normal(mean " + format_number(d.mean) + ", sd " + format_number(d.sd) + ")" + truncation;
         case DistributionKind::lognormal:
-            return "lognormal(mu " + number_text(d.mu) + ", sigma " + number_text(d.sigma) + ")" + truncation;
+            return "lognormal(mu " + format_number(d.mu) + ", sigma " + format_number(d.sigma) + ")" + truncation;
         case DistributionKind::categorical:
             break;
     }
     std::string text = "categorical(";
     for (std::size_t i = 0; i < d.names.size() && i < d.weights.size(); ++i) {
-        text += (i == 0 ? "" : ", ") + d.names[i] + " " + number_text(d.weights[i]);
+        text += (i == 0 ? "" : ", ") + d.names[i] + " " + format_number(d.weights[i]);
     }
     return text + ")";
 }

@@ -52,6 +52,8 @@ ShardManifest read_manifest(const std::string& path) {
     try {
         const nlohmann::json j = nlohmann::json::parse(read_input_file(path));
         if (j.at("schema") != "isbs.shard/1") throw InputError({path, 0, "schema"}, "not an isbs shard manifest");
+        for (const char* key : {"shard", "shards", "run_begin", "run_end"})
+            if (!j.at(key).is_number_integer()) throw InputError({path, 0, key}, "not a whole number");
         return {j.at("campaign_file"), j.at("campaign_hash"), {j.at("shard"), j.at("shards")}, j.at("run_begin"),
                 j.at("run_end")};
     } catch (const nlohmann::json::exception& error) {
@@ -65,6 +67,15 @@ void check_shard_cover(const Campaign& campaign, const std::vector<std::pair<std
             throw InputError({dir, 0, ""}, "a foreign shard: it belongs to campaign file " + m.campaign_file +
                                                " (hash " + m.campaign_hash + "), not " + campaign.file + " (hash " +
                                                campaign.file_hash + ")");
+    for (const auto& [dir, m] : shards) {
+        const bool valid_shard = m.shard.count >= 1 && m.shard.index >= 1 && m.shard.index <= m.shard.count;
+        const ShardManifest expected = valid_shard ? shard_manifest(campaign, m.shard) : ShardManifest{};
+        if (!valid_shard || m.run_begin != expected.run_begin || m.run_end != expected.run_end)
+            throw InputError({dir + "/shard.json", 0, ""},
+                             "does not describe a shard of this campaign (shard " + std::to_string(m.shard.index) +
+                                 " of " + std::to_string(m.shard.count) + ", " + range_text(m.run_begin, m.run_end) +
+                                 " of " + std::to_string(campaign.runs) + ")");
+    }
     std::vector<std::pair<std::string, ShardManifest>> sorted = shards;
     std::stable_sort(sorted.begin(), sorted.end(),
                      [](const auto& a, const auto& b) { return a.second.run_begin < b.second.run_begin; });

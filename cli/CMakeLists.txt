@@ -11,6 +11,7 @@ add_executable(isbs
   command_params.cpp
   command_replay.cpp
   command_report.cpp
+  command_options.cpp
   command_run.cpp
   command_simulate.cpp
   command_size.cpp

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_options.h"
 #include "commands.h"
 #include "landing.h"
 #include "scenario_options.h"
@@ -66,7 +67,7 @@ Command add_bench(CLI::App& app) {
     auto options = std::make_shared<BenchOptions>();
     options->scenario.add_to(app);
     app.add_option("--runs", options->runs, "number of landings")->check(CLI::PositiveNumber)->capture_default_str();
-    app.add_option("--threads", options->threads, "OpenMP threads")->check(CLI::PositiveNumber)->capture_default_str();
+    add_threads_option(app, options->threads, "OpenMP threads (default 1)");
     app.add_flag("--json", options->json, "print the result as one JSON object");
     return [options] { return run_bench(*options); };
 }

@@ -5,8 +5,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "atomic_file.h"
 #include "campaign_file.h"
 #include "campaign_outputs.h"
+#include "command_options.h"
 #include "commands.h"
 #include "engine.h"
 #include "record_reader.h"
@@ -55,7 +57,7 @@ int run_merge(const MergeOptions& options) {
                                                             " (finish it with isbs run --shard … --resume)");
                 }
     }
-    std::filesystem::create_directories(options.out);
+    prepare_output_folder(options.out);
     const std::string records_path = options.out + "/records.bin";
     try {
         Checkpoint merged(records_path + ".partial", campaign.file_hash, codec.length(), slots, false);
@@ -73,7 +75,7 @@ int run_merge(const MergeOptions& options) {
         std::filesystem::remove(records_path + ".partial");
         throw;
     }
-    std::filesystem::rename(records_path + ".partial", records_path);
+    sync_rename(records_path + ".partial", records_path);
     const Checkpoint records(records_path, campaign.file_hash, codec.length(), slots, true);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return write_campaign_outputs(options.out, campaign, records, campaign.runs,

@@ -16,6 +16,7 @@
 #include "atomic_file.h"
 #include "campaign_file.h"
 #include "campaign_outputs.h"
+#include "command_options.h"
 #include "commands.h"
 #include "engine.h"
 #include "input_error.h"
@@ -36,6 +37,7 @@ struct RunOptions {
     std::string file;
     std::string out;
     std::string shard;
+    bool sharded = false;     ///< --shard given (even as '')
     int threads = 0;
     bool resume = false;
 };
@@ -43,7 +45,7 @@ struct RunOptions {
 int run_run(const RunOptions& options) {
     const Campaign campaign = load_campaign(options.file);
     std::optional<ShardManifest> shard;
-    if (!options.shard.empty()) {
+    if (options.sharded) {
         shard = shard_manifest(campaign, parse_shard(options.shard));
         if (campaign.target_half_width || campaign.max_wall_time_s)
             throw InputError({campaign.file, 0, "--shard"},
@@ -67,12 +69,22 @@ int run_run(const RunOptions& options) {
         return 0;
     }
 #endif
-    std::filesystem::create_directories(out);
+    const std::string checkpoint_path = out + "/checkpoint.bin";
+    if (options.resume && !std::filesystem::exists(checkpoint_path)) {
+        // A finished folder: nothing to resume (a requeued job passes --resume every time).
+        if (std::filesystem::exists(out + "/records.bin") &&
+            std::filesystem::exists(out + (shard ? "/shard.json" : "/summary.json"))) {
+            std::cout << "isbs: " << out << " is finished; nothing to resume\n";
+            return 0;
+        }
+        throw InputError({checkpoint_path, 0, "--resume"}, "no checkpoint to resume from");
+    }
+    prepare_output_folder(out);
+    if (options.resume) remove_stale_temporaries(out);
 
     const auto strata = campaign_strata(campaign);
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
     const std::size_t slots = strata.size() * static_cast<std::size_t>(campaign.runs) * campaign.configurations.size();
-    const std::string checkpoint_path = out + "/checkpoint.bin";
     Checkpoint checkpoint(checkpoint_path, campaign.file_hash, codec.length(), slots, options.resume);
 
     const long items_total =
@@ -117,7 +129,7 @@ int run_run(const RunOptions& options) {
 
     // A shard keeps its records and says which runs they are; `isbs merge` makes the outputs.
     if (shard) {
-        std::filesystem::rename(checkpoint_path, out + "/records.bin");
+        sync_rename(checkpoint_path, out + "/records.bin");
         AtomicFile file(out + "/shard.json");
         file.stream() << manifest_json(*shard);
         file.commit();
@@ -128,7 +140,7 @@ int run_run(const RunOptions& options) {
     const Provenance provenance = make_provenance(threads, started_utc, result.wall_time_s, result.stopped_early);
     const int code = write_campaign_outputs(out, campaign, checkpoint, result.runs_done, provenance);
     // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
-    std::filesystem::rename(checkpoint_path, out + "/records.bin");
+    sync_rename(checkpoint_path, out + "/records.bin");
     return code;
 }
 
@@ -138,11 +150,12 @@ Command add_run(CLI::App& app) {
     auto options = std::make_shared<RunOptions>();
     app.add_option("file", options->file, "campaign file (TOML; see campaigns/README.md)")->required();
     app.add_option("--out", options->out, "output folder (default: out/<campaign name>/)");
-    app.add_option("--threads", options->threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+    add_threads_option(app, options->threads);
     app.add_flag("--resume", options->resume, "continue an interrupted campaign from its checkpoint");
     app.add_option("--shard", options->shard,
                    "run only shard K of N (K = 1 … N: runs floor((K-1) runs/N) … floor(K runs/N) - 1); "
-                   "combine the shards with `isbs merge`");
+                   "combine the shards with `isbs merge`")
+        ->each([options](const std::string&) { options->sharded = true; });
     return [options] { return run_run(*options); };
 }
 

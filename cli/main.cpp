@@ -51,9 +51,9 @@ int main(int argc, char** argv) {
     } catch (const isbs::InputError& error) {
         std::cerr << "isbs: error: " << error.what() << '\n';
         return 2;
-    } catch (const std::exception& error) {
+    } catch (const std::exception& error) {  // IoError and any other failure at run time
         std::cerr << "isbs: failed: " << error.what() << '\n';
-        return 1;
+        return 3;
     }
-    return 1;
+    return 3;
 }

@@ -1,5 +1,8 @@
 #include "input_error.h"
 
+#include <cerrno>
+#include <cstring>
+
 namespace isbs {
 
 InputError::InputError(InputLocation where, const std::string& message)
@@ -21,6 +24,10 @@ std::string InputError::format(const InputLocation& where, const std::string& me
     }
     if (!where.key.empty()) text += where.key + ": ";
     return text + message;
+}
+
+IoError io_error(const std::string& what, const std::string& path) {
+    return IoError("cannot " + what + " " + path + ": " + std::strerror(errno));
 }
 
 }  // namespace isbs

@@ -1,6 +1,7 @@
 #pragma once
 // The one exception type for bad user input: a message in domain words plus the
-// place it came from. The CLI prints it as one line and exits with code 2.
+// place it came from. The CLI prints it as one line and exits with code 2. And the
+// one for a failure of the machine at run time (IoError, exit 3).
 
 #include <stdexcept>
 #include <string>
@@ -28,5 +29,15 @@ private:
     InputLocation where_;
     std::string message_;
 };
+
+/// A failure of the machine, not of the input, while a command runs: a write that
+/// fails (disk full, device error). The CLI prints it and exits with code 3.
+class IoError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// IoError "cannot <what> PATH: <strerror(errno)>".
+IoError io_error(const std::string& what, const std::string& path);
 
 }  // namespace isbs

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <vector>
 
+#include "atomic_file.h"
+
 namespace isbs {
 namespace {
 
@@ -116,7 +118,7 @@ const std::array kTable = {
 
     ParameterInfo{"solver.rtol", "-", 1e-2, 1e-12, 0.5, "integrator relative tolerance", ISBS_FIELD(solver.rtol)},
     ParameterInfo{"solver.atol_fraction", "-", 1e-3, 1e-15, 1, "absolute tolerance as a fraction of each state's scale", ISBS_FIELD(solver.atol_fraction)},
-    ParameterInfo{"solver.jacobian_max_age", "steps", 20, 1, 1e6, "steps a Jacobian and its factorisation are reused for", ISBS_FIELD(solver.jacobian_max_age)},
+    ParameterInfo{"solver.jacobian_max_age", "steps", 20, 1, 1e6, "steps a Jacobian and its factorisation are reused for", ISBS_FIELD(solver.jacobian_max_age), true},
 };
 // clang-format on
 
@@ -135,12 +137,6 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
         }
     }
     return row[b.size()];
-}
-
-std::string number_text(double value) {
-    std::ostringstream out;
-    out << value;
-    return out.str();
 }
 
 /// Edit distance to a full key, or (one more) to its last component: "mass" finds "aircraft.mass".
@@ -189,7 +185,7 @@ Parameters default_parameters() {
 
 std::string range_text(const ParameterInfo& info) {
     std::string unit = info.unit == "-" ? "" : " " + std::string(info.unit);
-    return "allowed range [" + number_text(info.min_value) + ", " + number_text(info.max_value) + "]" + unit;
+    return "allowed range [" + format_number(info.min_value) + ", " + format_number(info.max_value) + "]" + unit;
 }
 
 void set_parameter(Parameters& p, std::string_view key, double value, const InputLocation& where) {
@@ -197,7 +193,12 @@ void set_parameter(Parameters& p, std::string_view key, double value, const Inpu
     if (!std::isfinite(value) || value < info.min_value || value > info.max_value) {
         InputLocation at = where;
         at.key = std::string(key);
-        throw InputError(at, "value " + number_text(value) + " out of range: " + range_text(info));
+        throw InputError(at, "value " + format_number(value) + " out of range: " + range_text(info));
+    }
+    if (info.whole_number && value != std::floor(value)) {
+        InputLocation at = where;
+        at.key = std::string(key);
+        throw InputError(at, "value " + format_number(value) + " is not a whole number (" + std::string(info.unit) + ")");
     }
     info.field(p) = value;
 }

@@ -20,6 +20,7 @@ struct ParameterInfo {
     double max_value;
     std::string_view doc;
     double& (*field)(Parameters&);
+    bool whole_number = false;    ///< takes whole numbers only (a count)
 
     double get(const Parameters& p) const { return field(const_cast<Parameters&>(p)); }
 };

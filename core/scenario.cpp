@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,10 +44,14 @@ std::string builtin_list() {
 }  // namespace
 
 std::string read_input_file(const std::string& path) {
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) throw InputError({path, 0, ""}, "no such file");
+    if (std::filesystem::is_directory(path, error)) throw InputError({path, 0, ""}, "a folder, not a file");
     std::ifstream in(path, std::ios::binary);
-    if (!in || !std::filesystem::is_regular_file(path)) throw InputError({path, 0, ""}, "cannot read the file");
+    if (!in) throw InputError({path, 0, ""}, std::string("cannot read the file: ") + std::strerror(errno));
     std::ostringstream text;
     text << in.rdbuf();
+    if (text.str().empty()) throw InputError({path, 0, ""}, "the file is empty");
     return text.str();
 }
 

@@ -1,17 +1,11 @@
 #include "fault_spec.h"
 
+#include "atomic_file.h"
 #include "input_error.h"
 #include "scenario.h"
 
 namespace isbs {
 namespace {
-
-std::string number_text(double value) {
-    std::string text = std::to_string(value);
-    text.erase(text.find_last_not_of('0') + 1);
-    if (!text.empty() && text.back() == '.') text.pop_back();
-    return text;
-}
 
 std::string choices(const FaultInfo& info) {
     std::string list;
@@ -35,8 +29,8 @@ void check_range(const InputLocation& where, const FaultInfo& info, std::string_
     if (value >= min && value <= max) return;
     const std::string unit_text = unit.empty() || unit == "-" ? "" : " " + std::string(unit);
     throw fault_error(where, info,
-                      std::string(key) + " = " + number_text(value) + " out of range: allowed range [" +
-                          number_text(min) + ", " + number_text(max) + "]" + unit_text);
+                      std::string(key) + " = " + format_number(value) + " out of range: allowed range [" +
+                          format_number(min) + ", " + format_number(max) + "]" + unit_text);
 }
 
 }  // namespace
@@ -81,7 +75,7 @@ void validate_fault(const FaultSpec& fault, const InputLocation& where) {
     if (info.latent && fault.onset_s != 0.0)
         throw fault_error(where, info, "is latent (present from touchdown) and takes no onset");
     if (!(fault.onset_s >= 0.0 && fault.onset_s <= 1e6))
-        throw fault_error(where, info, "onset " + number_text(fault.onset_s) + " s out of range: allowed range [0, 1e6] s");
+        throw fault_error(where, info, "onset " + format_number(fault.onset_s) + " s out of range: allowed range [0, 1e6] s");
     if (fault.mode < 0) return;
     const SensorModeInfo& mode = info.modes[static_cast<std::size_t>(fault.mode)];
     if (mode.value_unit.empty()) {

@@ -14,7 +14,11 @@ std::string xml_escape(std::string_view text) {
             case '>': escaped += "&gt;"; break;
             case '"': escaped += "&quot;"; break;
             case '\'': escaped += "&apos;"; break;
-            default: escaped += c;
+            case '\t':
+            case '\n':
+            case '\r': escaped += c; break;
+            default:  // other control characters are not allowed in XML 1.0, not even escaped
+                escaped += static_cast<unsigned char>(c) < 0x20 ? std::string("\uFFFD") : std::string(1, c);
         }
     }
     return escaped;

@@ -2,6 +2,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <fstream>
 
 #include "cli_runner.h"
@@ -43,7 +46,7 @@ TEST_CASE("cli: an unreadable scenario file is named", "[cli][errors]") {
     const std::string dir = isbs::test::make_temp_dir();
     std::ofstream(dir + "/locked.toml") << "name = \"x\"\n";
     // A directory exists but cannot be read as a file.
-    check_error("simulate --scenario " + dir, "isbs: error: " + dir + ": cannot read the file");
+    check_error("simulate --scenario " + dir, "isbs: error: " + dir + ": a folder, not a file");
 }
 
 TEST_CASE("cli: an error inside a scenario file names file and line", "[cli][errors]") {
@@ -78,4 +81,90 @@ TEST_CASE("cli: bad fault specs, runway conditions and configurations exit 2 nam
     check_error("simulate --config isbs+battery",
                 "isbs: error: --config: unknown configuration 'isbs+battery' (configurations: isbs, isbs+aux-motor, "
                 "isbs+backup-motor, isbs+central)");
+}
+
+TEST_CASE("bad output locations and thread counts are bad input (exit 2) and create nothing", "[cli][errors]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    const std::string campaign = std::string(ISBS_SOURCE_DIR) + "/tests/campaigns/determinism.toml";
+    std::ofstream(dir + "/a-file") << "x";
+    const auto into_file = run_isbs("run " + campaign + " --out a-file", dir);
+    CHECK(into_file.exit_code == 2);
+    CHECK_THAT(into_file.err, Catch::Contains("a-file: --out: not a folder"));
+    std::filesystem::create_directories(dir + "/locked");
+    std::filesystem::permissions(dir + "/locked", std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+    if (::geteuid() != 0) {  // root writes anywhere: the permission case needs a normal user
+        const auto locked = run_isbs("run " + campaign + " --out locked/out", dir);
+        CHECK(locked.exit_code == 2);
+        CHECK_THAT(locked.err, Catch::Contains("Permission denied"));
+    }
+    const auto trace = run_isbs("simulate --trace a-file/trace.csv", dir);
+    CHECK(trace.exit_code == 2);
+    CHECK_THAT(trace.err, Catch::Contains("a-file/trace.csv") && Catch::Contains("cannot write here"));
+    for (const char* threads : {"0", "100000", "2.5"}) {
+        INFO("--threads " << threads);
+        const auto run = run_isbs("run " + campaign + " --out t --threads " + threads, dir);
+        CHECK(run.exit_code == 2);
+        CHECK_THAT(run.err, Catch::Contains("a whole number from 1 to 1024"));
+        CHECK(run.err.size() < 200);
+    }
+    CHECK_FALSE(std::filesystem::exists(dir + "/t"));
+    const auto resume_new = run_isbs("run " + campaign + " --out fresh --resume", dir);
+    CHECK(resume_new.exit_code == 2);
+    CHECK_THAT(resume_new.err, Catch::Contains("no checkpoint to resume from"));
+    CHECK_FALSE(std::filesystem::exists(dir + "/fresh"));
+}
+
+TEST_CASE("--resume on a finished campaign is a success that says so, and clears stale temporaries", "[cli]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    const std::string campaign = std::string(ISBS_SOURCE_DIR) + "/tests/campaigns/determinism.toml";
+    REQUIRE(run_isbs("run " + campaign + " --out done", dir).exit_code == 0);
+    const auto again = run_isbs("run " + campaign + " --out done --resume", dir);
+    CHECK(again.exit_code == 0);
+    CHECK_THAT(again.out, Catch::Contains("done is finished; nothing to resume"));
+    REQUIRE(run_isbs("run " + campaign + " --shard 1/2 --out shard", dir).exit_code == 0);
+    CHECK(run_isbs("run " + campaign + " --shard 1/2 --out shard --resume", dir).exit_code == 0);
+
+    // A kill during the final writes leaves NAME.tmp.PID: the resume removes it.
+    std::filesystem::create_directories(dir + "/cut");
+    std::filesystem::copy(dir + "/shard/records.bin", dir + "/cut/checkpoint.bin");
+    std::ofstream(dir + "/cut/runs.csv.tmp.12345") << "half";
+    CHECK(run_isbs("run " + campaign + " --out cut --resume", dir).exit_code == 0);
+    CHECK_FALSE(std::filesystem::exists(dir + "/cut/runs.csv.tmp.12345"));
+    CHECK(std::filesystem::exists(dir + "/cut/summary.json"));
+}
+
+TEST_CASE("a campaign name is never a path", "[cli][errors]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    std::ofstream(dir + "/dots.toml") << "[campaign]\nname = \"..\"\nruns = 2\nseed = 1\nrunway_length_m = 2000\n";
+    const auto run = run_isbs("run dots.toml", dir);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains("campaign.name: must be non-empty, not '.' or '..'"));
+}
+
+TEST_CASE("range messages print the value and the limits as given", "[cli][errors]") {
+    const auto mass = run_isbs("simulate --set aircraft.mass=1000000.7");
+    CHECK(mass.exit_code == 2);
+    CHECK_THAT(mass.err, Catch::Contains("value 1000000.7 out of range: allowed range [1, 1e+06] kg"));
+    const auto age = run_isbs("simulate --set solver.jacobian_max_age=2.5");
+    CHECK(age.exit_code == 2);
+    CHECK_THAT(age.err, Catch::Contains("solver.jacobian_max_age: value 2.5 is not a whole number (steps)"));
+    const auto relief = run_isbs("simulate --fault relief-stuck-open:k_stuck=1");
+    CHECK(relief.exit_code == 2);
+    CHECK_THAT(relief.err, Catch::Contains("allowed range [0, 1e-08]"));
+}
+
+TEST_CASE("an empty campaign file and control characters in names get clear answers", "[cli][errors]") {
+    const auto empty = run_isbs("run /dev/null");
+    CHECK(empty.exit_code == 2);
+    CHECK_THAT(empty.err, Catch::Contains("/dev/null: the file is empty"));
+    const std::string dir = isbs::test::make_temp_dir();
+    std::ofstream(dir + "/c.toml") << "[campaign]\nname = \"c\"\nruns = 2\nseed = 1\nrunway_length_m = 100\n"
+                                      "[set]\n\"run.t_max\" = 100\n"
+                                      "[[criteria]]\nname = \"bell\\u0007 and \\u001b escape\"\n"
+                                      "metric = \"overrun_probability\"\nmax = 0.001\n";
+    const auto run = run_isbs("run c.toml --out out", dir);
+    REQUIRE(run.exit_code == 1);  // the criterion fails: its name lands in a <failure>
+    const std::string junit = isbs::test::read_text(dir + "/out/junit.xml");
+    CHECK(junit.find("bell") != std::string::npos);
+    for (const char c : junit) CHECK_FALSE((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r'));
 }

@@ -3,7 +3,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <regex>
+#include <tuple>
 
 #include "campaign_test_support.h"
 
@@ -76,4 +79,33 @@ TEST_CASE("merge refuses a missing, a duplicated and a foreign shard, naming it"
     const auto bad_shard = run_isbs("run " + test_campaign("determinism.toml") + " --shard 4/3", dir);
     CHECK(bad_shard.exit_code == 2);
     CHECK_THAT(bad_shard.err, Catch::Contains("--shard: expected K/N with 1 <= K <= N, got '4/3'"));
+}
+
+TEST_CASE("merge refuses a shard manifest that does not describe a shard of the campaign", "[shards][errors]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    for (int k = 1; k <= 2; ++k)
+        REQUIRE(run_isbs("run " + test_campaign("determinism.toml") + " --shard " + std::to_string(k) + "/2 --out s" +
+                             std::to_string(k),
+                         dir)
+                    .exit_code == 0);
+    const std::string manifest = read_text(dir + "/s2/shard.json");
+    const auto edited = [&](const std::string& from, const std::string& to) {
+        std::string text = manifest;
+        text.replace(text.find(from), from.size(), to);
+        std::ofstream(dir + "/s2/shard.json") << text;
+        return run_isbs("merge s1 s2 --out m", dir);
+    };
+    for (const auto& [from, to, message] : std::vector<std::tuple<std::string, std::string, std::string>>{
+             {"\"run_end\": 48", "\"run_end\": 49", "does not describe a shard of this campaign"},
+             {"\"shard\": 2", "\"shard\": 7", "does not describe a shard of this campaign"},
+             {"\"run_begin\": 24", "\"run_begin\": 24.5", "run_begin: not a whole number"}}) {
+        INFO(to);
+        const auto merge = edited(from, to);
+        CHECK(merge.exit_code == 2);
+        CHECK_THAT(merge.err, Catch::Contains("s2/shard.json") && Catch::Contains(message));
+    }
+    const auto empty_shard = run_isbs("run " + test_campaign("determinism.toml") + " --shard '' --out e", dir);
+    CHECK(empty_shard.exit_code == 2);
+    CHECK_THAT(empty_shard.err, Catch::Contains("--shard: expected K/N"));
+    CHECK_FALSE(std::filesystem::exists(dir + "/e"));
 }

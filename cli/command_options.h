@@ -1,0 +1,22 @@
+#pragma once
+// What several commands share on the command line: the thread count and the output
+// folder, each checked before any work starts (bad input: exit 2).
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace isbs::cli {
+
+/// The most threads a command accepts (far above any machine's cores).
+inline constexpr int kMaxThreads = 1024;
+
+/// `--threads N`, a whole number from 1 to kMaxThreads.
+void add_threads_option(CLI::App& app, int& threads, const std::string& help = "OpenMP threads (default: all cores)");
+
+/// Creates `folder` (and its parents) and checks that files can be written into it;
+/// InputError naming it and the reason otherwise (a file in the way, no permission).
+/// Creates nothing when the check fails before the folder exists.
+void prepare_output_folder(const std::string& folder);
+
+}  // namespace isbs::cli
