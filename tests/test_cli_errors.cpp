@@ -114,7 +114,7 @@ TEST_CASE("bad output locations and thread counts are bad input (exit 2) and cre
     CHECK_FALSE(std::filesystem::exists(dir + "/fresh"));
 }
 
-TEST_CASE("--resume on a finished campaign is a success that says so, and clears stale temporaries", "[cli]") {
+TEST_CASE("resuming a finished campaign is a success that says so; a resume clears stale temporaries", "[cli]") {
     const std::string dir = isbs::test::make_temp_dir();
     const std::string campaign = std::string(ISBS_SOURCE_DIR) + "/tests/campaigns/determinism.toml";
     REQUIRE(run_isbs("run " + campaign + " --out done", dir).exit_code == 0);
