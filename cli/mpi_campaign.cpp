@@ -4,6 +4,8 @@
 
 #include <chrono>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "record_reader.h"
@@ -17,6 +19,7 @@ constexpr int kTagRequest = 1;  ///< worker → 0: ready (payload: nothing)
 constexpr int kTagWork = 2;     ///< 0 → worker: runs [begin, end) (payload: two longs)
 constexpr int kTagStop = 3;     ///< 0 → worker: no more work
 constexpr int kTagResult = 4;   ///< worker → 0: the block's records, stratum by stratum
+constexpr int kTagFailure = 5;  ///< worker → 0: it failed (payload: the message); it asks for nothing more
 
 constexpr long kBlockRuns = 16;
 
@@ -47,7 +50,20 @@ bool block_finished(const Campaign& campaign, const Checkpoint& checkpoint, cons
     return true;
 }
 
+void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int threads);
+
+/// A worker: runs blocks until told to stop; a failure goes to rank 0 as a message
+/// (rank 0 then stops the campaign and reports it), never left for rank 0 to wait on.
 void work(const Campaign& campaign, const std::string& scratch_dir, int threads) {
+    try {
+        work_blocks(campaign, scratch_dir, threads);
+    } catch (const std::exception& error) {
+        const std::string message = "rank " + std::to_string(mpi_rank()) + ": " + error.what();
+        MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kTagFailure, MPI_COMM_WORLD);
+    }
+}
+
+void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int threads) {
     const Layout layout = layout_of(campaign);
     const std::size_t slots = static_cast<std::size_t>(layout.strata) * static_cast<std::size_t>(campaign.runs) *
                               layout.configurations;
@@ -86,12 +102,22 @@ EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const 
     }
     std::size_t next = 0;
     int stopped = 0;
+    std::string failure;  ///< the first worker failure
     const int workers = mpi_size() - 1;
     EngineResult result;
     while (stopped < workers) {
         MPI_Status status;
         MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
         const int worker = status.MPI_SOURCE;
+        if (status.MPI_TAG == kTagFailure) {
+            int length = 0;
+            MPI_Get_count(&status, MPI_CHAR, &length);
+            std::string message(static_cast<std::size_t>(length), '\0');
+            MPI_Recv(message.data(), length, MPI_CHAR, worker, kTagFailure, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            if (failure.empty()) failure = message;
+            ++stopped;  // it asks for nothing more; the others are stopped at their next request
+            continue;
+        }
         if (status.MPI_TAG == kTagResult) {
             long range[2];
             MPI_Recv(range, 2, MPI_LONG, worker, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -107,7 +133,7 @@ EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const 
         }
         MPI_Recv(nullptr, 0, MPI_BYTE, worker, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         const bool interrupted = interrupt && interrupt->load();
-        if (next < blocks.size() && !interrupted) {
+        if (next < blocks.size() && !interrupted && failure.empty()) {
             long range[2] = {blocks[next].first, blocks[next].second};
             ++next;
             MPI_Send(range, 2, MPI_LONG, worker, kTagWork, MPI_COMM_WORLD);
@@ -116,6 +142,7 @@ EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const 
             ++stopped;
         }
     }
+    if (!failure.empty()) throw std::runtime_error("a worker failed, the campaign stopped (finished runs are kept): " + failure);
     result.interrupted = next < blocks.size();
     result.runs_done = result.interrupted ? 0 : campaign.runs;
     result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

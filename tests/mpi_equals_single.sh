@@ -35,3 +35,16 @@ fi
 "${mpi[@]}" -np 2 "$isbs" run "$long" --out cut --threads 1 --resume >/dev/null 2>&1
 cmp long/runs.csv cut/runs.csv
 echo "interrupted (exit $status) and resumed under MPI: same runs.csv"
+
+# A worker that fails (its scratch file cannot be created) stops the campaign with a
+# message and a failure exit; rank 0 never waits for it.
+mkdir -p failing/.ranks/rank-1.bin
+set +e
+timeout 120 "${mpi[@]}" -np 2 "$isbs" run "$campaign" --out failing --threads 1 >failing.log 2>&1
+status=$?
+set -e
+if [ $status -eq 0 ] || [ $status -eq 124 ]; then
+  echo "a failing worker: exit $status (want a failure, not success or a hang)"; cat failing.log; exit 1
+fi
+grep -q "a worker failed" failing.log || { echo "no worker-failure message"; cat failing.log; exit 1; }
+echo "a failing worker stops the campaign (exit $status) with its message"
