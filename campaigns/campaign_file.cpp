@@ -10,6 +10,7 @@
 #include "fault_spec.h"
 #include "parameter_table.h"
 #include "runway_conditions.h"
+#include "toml_depth.h"
 
 namespace isbs {
 
@@ -414,6 +415,7 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
     const Context context{path};
     toml::table root;
     try {
+        check_toml_depth(text_bytes, path);
         root = toml::parse(text_bytes, path);
     } catch (const toml::parse_error& error) {
         throw InputError({path, static_cast<int>(error.source().begin.line), ""},

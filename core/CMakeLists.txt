@@ -22,6 +22,7 @@ add_library(isbs_core
   scenario.cpp
   sizing.cpp
   stop_distance_bound.cpp
+  toml_depth.cpp
   trace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 add_library(isbs::core ALIAS isbs_core)

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "builtin_scenarios.h"
+#include "toml_depth.h"
 #include "input_error.h"
 #include "parameter_table.h"
 
@@ -64,6 +65,7 @@ std::vector<std::string> builtin_scenario_names() {
 Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
     toml::table root;
     try {
+        check_toml_depth(toml_text, source);
         root = toml::parse(toml_text, source);
     } catch (const toml::parse_error& error) {
         throw InputError({source, static_cast<int>(error.source().begin.line), ""},

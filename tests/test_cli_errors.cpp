@@ -6,6 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_runner.h"
 
@@ -167,4 +170,34 @@ TEST_CASE("an empty campaign file and control characters in names get clear answ
     const std::string junit = isbs::test::read_text(dir + "/out/junit.xml");
     CHECK(junit.find("bell") != std::string::npos);
     for (const char c : junit) CHECK_FALSE((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t' && c != '\r'));
+}
+
+TEST_CASE("TOML nested deeper than 64 levels is refused before the parser recurses", "[cli][errors]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    std::string dotted = "a", header = "[t", arrays = "x = ", tables = "y = ";
+    for (int i = 0; i < 50000; ++i) {
+        dotted += ".a";
+        header += ".t";
+        arrays += "[";
+        tables += "{ z = ";
+    }
+    const std::vector<std::pair<std::string, std::string>> files = {
+        {"dotted.toml", "[campaign]\n" + dotted + " = 1\n"},
+        {"header.toml", "# deep\n" + header + "]\n"},
+        {"arrays.toml", arrays + "\n"},
+        {"tables.toml", tables + "\n"},
+    };
+    for (const auto& [name, text] : files) {
+        INFO(name);
+        std::ofstream(dir + "/" + name) << text;
+        const auto run = run_isbs("run " + name, dir);
+        CHECK(run.exit_code == 2);
+        CHECK_THAT(run.err, Catch::Contains(name + ":") && Catch::Contains("nesting deeper than 64 levels"));
+        const auto simulate = run_isbs("simulate --scenario " + name, dir);
+        CHECK(simulate.exit_code == 2);
+        CHECK_THAT(simulate.err, Catch::Contains("nesting deeper than 64 levels"));
+    }
+    // A string full of dots and brackets is no nesting.
+    std::ofstream(dir + "/strings.toml") << "name = \"" + dotted + header + arrays + "\"\n";
+    CHECK_THAT(run_isbs("simulate --scenario strings.toml", dir).err, !Catch::Contains("nesting deeper"));
 }

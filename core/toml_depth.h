@@ -1,0 +1,19 @@
+#pragma once
+// A guard before any TOML parse: toml++ parses dotted keys, table headers, arrays
+// and inline tables recursively, so a file nested tens of thousands of levels deep
+// overflows the stack. This scan counts the nesting without recursion and rejects
+// a file deeper than kMaxTomlDepth with its line.
+
+#include <string>
+#include <string_view>
+
+namespace isbs {
+
+/// Deeper than any isbs file needs by far, shallow enough for any stack.
+inline constexpr int kMaxTomlDepth = 64;
+
+/// InputError "FILE:LINE: nesting deeper than 64 levels …" when a key has more than
+/// kMaxTomlDepth dotted parts or brackets and braces nest deeper than that.
+void check_toml_depth(std::string_view text, const std::string& file);
+
+}  // namespace isbs
