@@ -2,22 +2,26 @@
 
 #include <cmath>
 
+#include "input_error.h"
+
 namespace isbs {
 
 FaultInjector::FaultInjector(const Parameters& plant, Configuration configuration, std::span<const FaultSpec> faults,
                              double period_s)
     : plant_(plant), configuration_(configuration), monitor_(plant.monitor) {
-    faults_.reserve(faults.size());
-    for (const FaultSpec& spec : faults) {
+    if (faults.size() > kMaxRunFaults)
+        throw InputError({"", 0, "--fault"}, "at most " + std::to_string(kMaxRunFaults) + " faults in one landing");
+    for (std::size_t i = 0; i < faults.size(); ++i) {
         // A fault acts from the first controller tick at or after its onset.
-        const auto onset_tick = static_cast<long>(std::ceil(spec.onset_s / period_s - 1e-9));
-        faults_.push_back({spec, onset_tick < 0 ? 0 : onset_tick});
+        const auto onset_tick = static_cast<long>(std::ceil(faults[i].onset_s / period_s - 1e-9));
+        storage_[i] = {&faults[i], onset_tick < 0 ? 0 : onset_tick};
     }
+    faults_ = std::span(storage_).first(faults.size());
 }
 
 bool FaultInjector::any_active(FaultKind kind, long tick) const {
     for (const ActiveFault& fault : faults_)
-        if (fault.spec.kind == kind && active(fault, tick)) return true;
+        if (fault.spec->kind == kind && active(fault, tick)) return true;
     return false;
 }
 
@@ -27,9 +31,9 @@ double FaultInjector::corrupt(ActiveFault& fault, long tick, double reading) con
         return reading;
     }
     if (tick == 0) fault.stuck_reading = reading;
-    const std::string_view mode = fault.spec.info().modes[static_cast<std::size_t>(fault.spec.mode)].name;
-    if (mode == "bias") return reading + fault.spec.mode_value;
-    if (mode == "scale") return reading * (1.0 + fault.spec.mode_value);
+    const std::string_view mode = fault.spec->info().modes[static_cast<std::size_t>(fault.spec->mode)].name;
+    if (mode == "bias") return reading + fault.spec->mode_value;
+    if (mode == "scale") return reading * (1.0 + fault.spec->mode_value);
     if (mode == "stuck") return fault.stuck_reading;
     return 0.0;  // dropout
 }
@@ -37,9 +41,9 @@ double FaultInjector::corrupt(ActiveFault& fault, long tick, double reading) con
 SensedSignals FaultInjector::sense(long tick, double, const State& y) {
     SensedSignals sensed{y[kGroundSpeed], y[kWheelSpeed]};
     for (ActiveFault& fault : faults_) {
-        if (fault.spec.kind == FaultKind::ground_speed_sensor)
+        if (fault.spec->kind == FaultKind::ground_speed_sensor)
             sensed.ground_speed_mps = corrupt(fault, tick, sensed.ground_speed_mps);
-        else if (fault.spec.kind == FaultKind::wheel_speed_sensor)
+        else if (fault.spec->kind == FaultKind::wheel_speed_sensor)
             sensed.wheel_speed_radps = corrupt(fault, tick, sensed.wheel_speed_radps);
     }
     return sensed;
@@ -52,10 +56,10 @@ void FaultInjector::modify(long tick, double time_s, const State& y, const Sense
     // Faults of the plant itself.
     for (const ActiveFault& fault : faults_) {
         if (!active(fault, tick)) continue;
-        switch (fault.spec.kind) {
+        switch (fault.spec->kind) {
             case FaultKind::pump_shaft_shear: modifiers.pump_drive_intact = false; break;
-            case FaultKind::servo_leakage: modifiers.pilot_leak_factor *= fault.spec.severity[0]; break;
-            case FaultKind::relief_stuck_open: modifiers.extra_supply_leak_m3pspa += fault.spec.severity[0]; break;
+            case FaultKind::servo_leakage: modifiers.pilot_leak_factor *= fault.spec->severity[0]; break;
+            case FaultKind::relief_stuck_open: modifiers.extra_supply_leak_m3pspa += fault.spec->severity[0]; break;
             case FaultKind::shutoff_stuck_closed: modifiers.servo_supply_blocked = true; break;
             default: break;  // latent faults act on the plant's parameters; the rest below
         }

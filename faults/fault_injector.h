@@ -3,9 +3,9 @@
 // LandingHooks that corrupts the sensed signals and sets the plant modifiers each
 // tick from the run's faults (each from its onset) and configuration.
 
+#include <array>
 #include <optional>
 #include <span>
-#include <vector>
 
 #include "configurations.h"
 #include "fault_spec.h"
@@ -15,11 +15,18 @@
 
 namespace isbs {
 
+/// The most faults one landing carries (a campaign's limit too).
+inline constexpr std::size_t kMaxRunFaults = 64;
+
 class FaultInjector : public LandingHooks {
 public:
-    /// `plant` supplies the monitor's and backup sources' parameters; `period_s` is the tick.
+    /// `plant` supplies the monitor's and backup sources' parameters; `period_s` is the
+    /// tick. `faults` must outlive the injector. Allocates nothing (a run allocates
+    /// nothing once its workspace is set up); InputError beyond kMaxRunFaults faults.
     FaultInjector(const Parameters& plant, Configuration configuration, std::span<const FaultSpec> faults,
                   double period_s);
+    FaultInjector(const FaultInjector&) = delete;  // faults_ views its own storage_
+    FaultInjector& operator=(const FaultInjector&) = delete;
 
     SensedSignals sense(long tick, double time_s, const State& y) override;
     void modify(long tick, double time_s, const State& y, const SensedSignals& sensed,
@@ -29,7 +36,7 @@ public:
 
 private:
     struct ActiveFault {
-        FaultSpec spec;
+        const FaultSpec* spec;
         long onset_tick;              ///< the first tick at or after the onset
         double stuck_reading = 0.0;   ///< a stuck sensor's held value
     };
@@ -41,7 +48,8 @@ private:
 
     const Parameters& plant_;
     Configuration configuration_;
-    std::vector<ActiveFault> faults_;
+    std::array<ActiveFault, kMaxRunFaults> storage_{};
+    std::span<ActiveFault> faults_;   ///< the run's faults, in storage_
     SupplyMonitor monitor_;
 };
 

@@ -44,7 +44,7 @@ catch_discover_tests(isbs_tests)
 
 # Counting heap allocations replaces the global operator new: its own executable.
 add_executable(isbs_allocation_tests test_no_allocation.cpp)
-target_link_libraries(isbs_allocation_tests PRIVATE isbs_test_main isbs::core isbs_compile_options)
+target_link_libraries(isbs_allocation_tests PRIVATE isbs_test_main isbs::faults isbs::core isbs_compile_options)
 catch_discover_tests(isbs_allocation_tests)
 
 # The smoke campaign: fails the build when one of its criteria breaks (exit code 1).

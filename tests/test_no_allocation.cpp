@@ -1,5 +1,7 @@
-// The per-landing loop allocates no heap memory after set-up: every operator new
-// of this executable is counted.
+// A run allocates no heap memory after set-up — the landing loop, the faults and
+// the backup sources: every operator new of this executable is counted (all the
+// replaceable forms, so that a sanitizer's own allocator never meets a mismatched
+// delete).
 
 #include <catch2/catch.hpp>
 
@@ -7,7 +9,9 @@
 #include <cstdlib>
 #include <new>
 
+#include "fault_spec.h"
 #include "landing.h"
+#include "run.h"
 #include "scenario.h"
 
 namespace {
@@ -20,10 +24,28 @@ void* operator new(std::size_t size) {
     throw std::bad_alloc();
 }
 void* operator new[](std::size_t size) { return operator new(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+    ++allocations;
+    return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void* operator new(std::size_t size, std::align_val_t alignment) {
+    ++allocations;
+    const auto align = static_cast<std::size_t>(alignment);
+    if (void* p = std::aligned_alloc(align, (size + align - 1) / align * align)) return p;
+    throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) { return operator new(size, alignment); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using namespace isbs;
 
@@ -43,6 +65,28 @@ TEST_CASE("a landing allocates nothing once its workspace is set up", "[performa
         CHECK(second.stop_distance_m > 1000.0);
         REQUIRE(second.stopped);
     }
+}
+
+TEST_CASE("a whole run with faults and a backup source allocates nothing once set up", "[performance][allocation]") {
+    const Parameters p = load_scenario("paper-sim").parameters;
+    const ControllerDesign design = design_controller(p);
+    const IntegratorSettings settings = integrator_settings(p);
+    LandingWorkspace workspace;
+    RunSpec spec;
+    spec.plant = p;
+    spec.runway = "wet";
+    spec.configuration = Configuration::central;
+    for (const char* text : {"pump-shaft-shear@8", "servo-leakage:k=3@2", "accumulator-precharge-loss:f=0.5",
+                             "wheel-speed-sensor:mode=stuck@20", "ground-speed-sensor:mode=bias,value=1@5",
+                             "central-hydraulic-loss@30"})
+        spec.faults.push_back(parse_fault_spec(text));
+    const RunOutcome first = simulate_run(spec, design, settings, workspace);
+
+    const long before = allocations.load();
+    const RunOutcome second = simulate_run(spec, design, settings, workspace);
+    CHECK(allocations.load() - before == 0);
+    CHECK(second.landing.stop_distance_m == first.landing.stop_distance_m);
+    CHECK(second.monitor_trip_time_s.has_value());  // the monitor tripped: the central line was used
 }
 
 TEST_CASE("the allocation counter sees allocations", "[performance][allocation]") {
