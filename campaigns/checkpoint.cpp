@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -84,6 +85,25 @@ void Checkpoint::write(std::size_t first_slot, std::span<const double> records) 
 }
 
 void Checkpoint::read(std::size_t slot, std::span<double> record) const { read_many(slot, 1, record); }
+
+std::vector<std::pair<std::size_t, std::size_t>> Checkpoint::written_slot_ranges() const {
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    const std::size_t slot_bytes = record_length_ * sizeof(double);
+    const auto end = static_cast<off_t>(full_size_bytes());
+    off_t at = static_cast<off_t>(kHeaderBytes);
+    while (at < end) {
+        const off_t data = ::lseek(fd_, at, SEEK_DATA);
+        if (data < 0 || data >= end) break;  // ENXIO: no data after `at`
+        off_t hole = ::lseek(fd_, data, SEEK_HOLE);
+        if (hole < 0 || hole > end) hole = end;
+        const auto first = static_cast<std::size_t>(std::max<off_t>(data - static_cast<off_t>(kHeaderBytes), 0)) / slot_bytes;
+        const auto last = std::min(slots_, (static_cast<std::size_t>(hole - static_cast<off_t>(kHeaderBytes)) +
+                                            slot_bytes - 1) / slot_bytes);
+        if (last > first) ranges.emplace_back(first, last);
+        at = hole;
+    }
+    return ranges;
+}
 
 void Checkpoint::read_many(std::size_t first_slot, std::size_t count, std::span<double> records) const {
     const auto offset = static_cast<off_t>(kHeaderBytes + first_slot * record_length_ * sizeof(double));

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace isbs {
@@ -34,6 +35,14 @@ public:
     void read(std::size_t slot, std::span<double> record) const;
     /// Reads `count` consecutive slots from `first_slot` on.
     void read_many(std::size_t first_slot, std::size_t count, std::span<double> records) const;
+
+    /// The ranges [first, last) of slots that may hold records: the file's data
+    /// extents (SEEK_DATA/SEEK_HOLE), so that a resume reads what was written, not every
+    /// slot of a huge campaign (a file system without holes gives the whole file).
+    std::vector<std::pair<std::size_t, std::size_t>> written_slot_ranges() const;
+
+    /// The bytes the file takes once every slot is written.
+    std::uintmax_t full_size_bytes() const { return kHeaderBytes + slots_ * record_length_ * sizeof(double); }
 
     const std::string& path() const { return path_; }
 

@@ -105,28 +105,40 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
-    // Which items a previous (interrupted) attempt already finished.
-    std::vector<char> finished(static_cast<std::size_t>(strata_count * campaign.runs), 0);
-    std::atomic<long> items_done{0}, overruns{0};
-    {
-        RunRecord scratch;
-        std::vector<double> slot(length);
-        for (long item = 0; item < strata_count * campaign.runs; ++item) {
-            if (item % campaign.runs < begin || item % campaign.runs >= end) continue;
-            bool all = true;
-            for (int c = 0; c < configurations && all; ++c) {
-                checkpoint.read(static_cast<std::size_t>(item) * static_cast<std::size_t>(configurations) +
-                                    static_cast<std::size_t>(c),
-                                slot);
-                all = read_slot(campaign, context.strata, context.codec, slot,
-                                {checkpoint.path(), static_cast<int>(item / campaign.runs), item % campaign.runs, c},
-                                scratch);
-                if (all && is_overrun(campaign, scratch)) ++overruns;
-            }
-            finished[static_cast<std::size_t>(item)] = all ? 1 : 0;
-            if (all) ++items_done;
+    // What a previous (interrupted) attempt already finished: only the written parts of
+    // the checkpoint are read, so a fresh or barely started huge campaign starts at once.
+    const auto written = checkpoint.written_slot_ranges();
+    const std::size_t slots_per_item = static_cast<std::size_t>(configurations);
+    RunRecord scratch;
+    std::vector<double> item_slots(length * slots_per_item);
+    const auto finished = [&](long item, RunRecord& record, std::span<double> buffer, long* item_overruns) {
+        const std::size_t first = static_cast<std::size_t>(item) * slots_per_item;
+        const bool any_written = std::any_of(written.begin(), written.end(), [&](const auto& range) {
+            return first < range.second && first + slots_per_item > range.first;
+        });
+        if (!any_written) return false;
+        checkpoint.read_many(first, slots_per_item, buffer);
+        for (int c = 0; c < configurations; ++c) {
+            const auto slot = buffer.subspan(static_cast<std::size_t>(c) * length, length);
+            if (!read_slot(campaign, context.strata, context.codec, slot,
+                           {checkpoint.path(), static_cast<int>(item / campaign.runs), item % campaign.runs, c}, record))
+                return false;
+            if (item_overruns && is_overrun(campaign, record)) ++*item_overruns;
         }
-    }
+        return true;
+    };
+    std::atomic<long> items_done{0}, overruns{0};
+    long next_item = 0;  // ranges ascend; one item may straddle two
+    for (const auto& [first_slot, last_slot] : written)
+        for (long item = std::max(next_item, static_cast<long>(first_slot / slots_per_item));
+             item < static_cast<long>((last_slot + slots_per_item - 1) / slots_per_item); next_item = ++item) {
+            if (item % campaign.runs < begin || item % campaign.runs >= end) continue;
+            long item_overruns = 0;
+            if (finished(item, scratch, item_slots, &item_overruns)) {
+                ++items_done;
+                overruns += item_overruns;
+            }
+        }
 
     EngineResult result;
     std::exception_ptr failure;
@@ -147,7 +159,7 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
                 const auto stratum = static_cast<int>(i / (last - first));
                 const long run = first + i % (last - first);
                 const long item = stratum * campaign.runs + run;
-                if (finished[static_cast<std::size_t>(item)]) continue;
+                if (!written.empty() && finished(item, worker.record, worker.slots, nullptr)) continue;
                 try {
                     context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, worker.sampled);
                     long item_overruns = 0;
@@ -158,7 +170,6 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
                                              std::span(worker.slots).subspan(static_cast<std::size_t>(c) * length, length));
                     }
                     checkpoint.write(record_slot(campaign, stratum, run, 0), worker.slots);
-                    finished[static_cast<std::size_t>(item)] = 1;
                     overruns += item_overruns;
                     const long done = ++items_done;
                     if (options.progress) options.progress({done, items_total, overruns.load(), elapsed()});

@@ -79,12 +79,14 @@ int run_run(const RunOptions& options) {
         }
         throw InputError({checkpoint_path, 0, "--resume"}, "no checkpoint to resume from");
     }
-    prepare_output_folder(out);
-    if (options.resume) remove_stale_temporaries(out);
-
     const auto strata = campaign_strata(campaign);
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
     const std::size_t slots = strata.size() * static_cast<std::size_t>(campaign.runs) * campaign.configurations.size();
+    std::error_code no_file;
+    const std::uintmax_t written = options.resume ? std::filesystem::file_size(checkpoint_path, no_file) : 0;
+    check_campaign_fits(out, slots, codec.length(), no_file ? 0 : written, !shard);
+    prepare_output_folder(out);
+    if (options.resume) remove_stale_temporaries(out);
     Checkpoint checkpoint(checkpoint_path, campaign.file_hash, codec.length(), slots, options.resume);
 
     const long items_total =

@@ -44,16 +44,15 @@ void flip_bit(const std::string& file, std::size_t record_length, std::size_t re
     f.write(reinterpret_cast<const char*>(&value), sizeof value);
 }
 
+/// Where the fields of a record are (run_record.cpp's layout).
 struct Layout {
-    std::size_t length, inputs, faults, stratum = 1, run = 0, weight = 3, status, stop_distance;
+    std::size_t length, run, stratum, weight, status, stop_distance;
 };
 
 Layout layout_of(const Campaign& campaign) {
-    Layout l{RecordCodec(campaign.inputs.size(), campaign.faults.size()).length(), campaign.inputs.size(),
-             campaign.faults.size()};
-    l.status = 4 + l.inputs + 6 * l.faults;
-    l.stop_distance = l.status + 3;  // status, stopped, stop_time_s, stop_distance_m
-    return l;
+    const std::size_t status = 4 + campaign.inputs.size() + 6 * campaign.faults.size();
+    // run, stratum, configuration, weight, inputs, faults; then status, stopped, stop_time_s, stop_distance_m
+    return {RecordCodec(campaign.inputs.size(), campaign.faults.size()).length(), 0, 1, 3, status, status + 3};
 }
 
 }  // namespace
