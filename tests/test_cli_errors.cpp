@@ -201,3 +201,17 @@ TEST_CASE("TOML nested deeper than 64 levels is refused before the parser recurs
     std::ofstream(dir + "/strings.toml") << "name = \"" + dotted + header + arrays + "\"\n";
     CHECK_THAT(run_isbs("simulate --scenario strings.toml", dir).err, !Catch::Contains("nesting deeper"));
 }
+
+TEST_CASE("a campaign too large for the disk or the memory is refused before any run", "[cli][errors]") {
+    const std::string dir = isbs::test::make_temp_dir();
+    // 1e8 runs of 386 strata (10 faults to order 4) in 4 configurations: ~10^14 bytes of records.
+    std::string text = "[campaign]\nname = \"huge\"\nruns = 100000000\nseed = 1\nrunway_length_m = 2000\n"
+                       "mode = \"stratified\"\nmax_order = 4\n"
+                       "configurations = [\"isbs\", \"isbs+aux-motor\", \"isbs+backup-motor\", \"isbs+central\"]\n";
+    for (int i = 0; i < 10; ++i) text += "[[faults]]\nid = \"servo-leakage\"\nprobability = 1e-4\n";
+    std::ofstream(dir + "/huge.toml") << text;
+    const auto run = run_isbs("run huge.toml --out out", dir);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains("the campaign's records need") && Catch::Contains("GB"));
+    CHECK_FALSE(std::filesystem::exists(dir + "/out"));
+}
