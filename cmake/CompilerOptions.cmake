@@ -7,8 +7,17 @@ target_compile_options(isbs_compile_options INTERFACE
   $<$<CONFIG:Release>:-O2>)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
 
-option(ISBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ISBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 if(ISBS_SANITIZE)
-  target_compile_options(isbs_compile_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(isbs_compile_options INTERFACE -fsanitize=address,undefined)
+  # Every finding stops the program (no recovery), float-to-integer overflow included.
+  set(isbs_sanitizers -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  target_compile_options(isbs_compile_options INTERFACE ${isbs_sanitizers} -fno-omit-frame-pointer -g)
+  target_link_options(isbs_compile_options INTERFACE ${isbs_sanitizers})
+endif()
+
+option(ISBS_FUZZ "Build the libFuzzer targets (clang; scripts/fuzz.sh)" OFF)
+if(ISBS_FUZZ)
+  set(isbs_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+  target_compile_options(isbs_compile_options INTERFACE ${isbs_fuzz_flags} -fno-omit-frame-pointer -g)
+  target_link_options(isbs_compile_options INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
