@@ -1,5 +1,6 @@
 // isbs — fault injection and reliability analysis of the integrated self-powered
-// brake system. Exit codes: 0 success, 2 bad input, 1 any other failure.
+// brake system. Exit codes (README): 0 success, 1 a criterion failed, 2 bad input,
+// 3 a failure at run time, 130 interrupted.
 
 #include <iostream>
 #include <map>

@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -151,18 +152,38 @@ EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const 
 
 }  // namespace
 
-MpiSession::MpiSession(int& argc, char**& argv) { MPI_Init(&argc, &argv); }
-MpiSession::~MpiSession() { MPI_Finalize(); }
+bool launched_by_mpi() {
+    // Open MPI's mpirun, a PMIx launcher (srun --mpi=pmix, prterun), MPICH/Hydra or Slurm's PMI.
+    for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+        if (std::getenv(variable)) return true;
+    return false;
+}
+
+MpiSession::MpiSession(int& argc, char**& argv) : initialised_(launched_by_mpi()) {
+    if (initialised_) MPI_Init(&argc, &argv);
+}
+MpiSession::~MpiSession() {
+    if (initialised_) MPI_Finalize();
+}
+
+namespace {
+bool mpi_running() {
+    int initialised = 0, finalised = 0;
+    MPI_Initialized(&initialised);
+    MPI_Finalized(&finalised);
+    return initialised && !finalised;
+}
+}  // namespace
 
 int mpi_rank() {
     int rank = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (mpi_running()) MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     return rank;
 }
 
 int mpi_size() {
     int size = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (mpi_running()) MPI_Comm_size(MPI_COMM_WORLD, &size);
     return size;
 }
 

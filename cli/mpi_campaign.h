@@ -15,17 +15,24 @@
 
 namespace isbs::cli {
 
-/// Initialises MPI for the process's lifetime (a singleton world outside mpirun).
+/// True when an MPI launcher (mpirun, srun with PMI/PMIx) started this process.
+bool launched_by_mpi();
+
+/// Initialises MPI for the process's lifetime, but only when an MPI launcher started
+/// the process: every other command starts at once and never starts an MPI daemon.
 class MpiSession {
 public:
     MpiSession(int& argc, char**& argv);
     ~MpiSession();
     MpiSession(const MpiSession&) = delete;
     MpiSession& operator=(const MpiSession&) = delete;
+
+private:
+    bool initialised_;
 };
 
-int mpi_rank();
-int mpi_size();
+int mpi_rank();  ///< 0 without MPI
+int mpi_size();  ///< 1 without MPI
 
 /// On rank 0: distributes the missing blocks and gathers their records into
 /// `checkpoint`; on the other ranks: works until told to stop (their result is
