@@ -12,8 +12,7 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/LU>
-
+#include "fixed_inverse.h"
 #include "rosenbrock_tableau.h"
 #include "state.h"
 
@@ -92,7 +91,7 @@ inline void RosenbrockIntegrator::factorize(double h) {
     // Stages are solved by multiplying with the explicit inverse: seven independent
     // dot products instead of a serial triangular solve. For a W-method any
     // iteration matrix keeps the order, so rounding in the inverse cannot cost it.
-    inverse_ = (StateMatrix::Identity() / (m.gamma * h) - jacobian_).partialPivLu().inverse();
+    inverse_ = fixed_inverse<kStateSize>(StateMatrix::Identity() / (m.gamma * h) - jacobian_);
     factorized_step_s_ = h;
     ++stats_.factorizations;
 }
