@@ -18,6 +18,10 @@ namespace {
 std::atomic<long> allocations{0};
 }
 
+// These replacements pair malloc with free on purpose; GCC's mismatch check cannot
+// see that operator new and operator delete are both replaced here.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 void* operator new(std::size_t size) {
     ++allocations;
     if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
