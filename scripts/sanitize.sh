@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (with
 # float-cast-overflow; any finding aborts the test), in ./build-sanitize. Leaks in
-# Open MPI's own start-up are suppressed by tests/lsan.supp; nothing of isbs is.
+# Open MPI's own libraries are suppressed by tests/lsan.supp; nothing of isbs is. The
+# MPI test runs with leak detection off: Open MPI unloads its plugins before exit, so
+# LeakSanitizer sees their allocations as "<unknown module>" that no suppression can
+# name (address and undefined-behaviour checks stay on there too).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -10,4 +13,7 @@ cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS="abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp"
-ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E mpi-equals-single-process
+if ctest --test-dir build-sanitize -N -R mpi-equals-single-process | grep -q "Total Tests: 1"; then
+  ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --test-dir build-sanitize --output-on-failure -R mpi-equals-single-process
+fi
