@@ -16,22 +16,25 @@
 namespace isbs {
 namespace {
 
-/// What every worker shares: the controller design and integrator settings.
+/// What every worker shares: the records' layout and checks (strata, codec), the
+/// controller design, the integrator settings and the sampler.
 struct CampaignContext {
     const Campaign& campaign;
-    std::vector<Stratum> strata;
+    RecordChecker records;
+    const std::vector<Stratum>& strata;
+    const RecordCodec& codec;
     ControllerDesign design;
     IntegratorSettings settings;
     RunSampler sampler;
-    RecordCodec codec;
 
     explicit CampaignContext(const Campaign& c)
         : campaign(c),
-          strata(campaign_strata(c)),
+          records(c),
+          strata(records.strata()),
+          codec(records.codec()),
           design(design_controller(c.scenario.parameters)),
           settings(integrator_settings(c.scenario.parameters)),
-          sampler(c),
-          codec(c.inputs.size(), c.faults.size()) {}
+          sampler(c) {}
 };
 
 /// One thread's reusable storage.
@@ -120,8 +123,9 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
         checkpoint.read_many(first, slots_per_item, buffer);
         for (int c = 0; c < configurations; ++c) {
             const auto slot = buffer.subspan(static_cast<std::size_t>(c) * length, length);
-            if (!read_slot(campaign, context.strata, context.codec, slot,
-                           {checkpoint.path(), static_cast<int>(item / campaign.runs), item % campaign.runs, c}, record))
+            if (!context.records.read(slot, {checkpoint.path(), static_cast<int>(item / campaign.runs),
+                                             item % campaign.runs, c},
+                                      record))
                 return false;
             if (item_overruns && is_overrun(campaign, record)) ++*item_overruns;
         }

@@ -6,6 +6,8 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "campaign.h"
 #include "checkpoint.h"
@@ -22,11 +24,29 @@ struct SlotAddress {
     int configuration;
 };
 
-/// Decodes the slot's doubles into `record`: false when it was never finished;
-/// InputError naming the file, the record and the field when it is corrupt or holds
-/// a record that does not belong there.
-bool read_slot(const Campaign& campaign, const std::vector<Stratum>& strata, const RecordCodec& codec,
-               std::span<const double> slot, const SlotAddress& address, RunRecord& record);
+/// Decodes and checks the records of one campaign: its strata, its codec, and the
+/// range each input may take, worked out once.
+class RecordChecker {
+public:
+    explicit RecordChecker(const Campaign& campaign);
+
+    const std::vector<Stratum>& strata() const { return strata_; }
+    const RecordCodec& codec() const { return codec_; }
+
+    /// Decodes the slot's doubles into `record`: false when it was never finished;
+    /// InputError naming the file, the record and the field when it is corrupt or
+    /// holds a record that does not belong there.
+    bool read(std::span<const double> slot, const SlotAddress& address, RunRecord& record) const;
+
+private:
+    /// The first field of a decoded record that the campaign rules out, or "".
+    std::string misplaced_field(const RunRecord& record, const SlotAddress& address) const;
+
+    const Campaign& campaign_;
+    std::vector<Stratum> strata_;
+    RecordCodec codec_;
+    std::vector<std::pair<double, double>> input_ranges_;  ///< per input: [low, high] (runway: category indices)
+};
 
 /// Calls `visit` for every record of runs [0, runs_done) in index order: stratum by
 /// stratum, run by run, configuration by configuration, with the stratified twins

@@ -34,8 +34,9 @@ int run_merge(const MergeOptions& options) {
                                                                      : options.campaign);
     check_shard_cover(campaign, shards);
 
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::vector<Stratum> all_strata = campaign_strata(campaign);
+    const RecordChecker checker(campaign);
+    const RecordCodec& codec = checker.codec();
+    const std::vector<Stratum>& all_strata = checker.strata();
     const auto strata = static_cast<int>(all_strata.size());
     const std::size_t configurations = campaign.configurations.size();
     const std::size_t slots = static_cast<std::size_t>(strata) * static_cast<std::size_t>(campaign.runs) * configurations;
@@ -51,7 +52,7 @@ int run_merge(const MergeOptions& options) {
             for (long run = manifest.run_begin; run < manifest.run_end; ++run)
                 for (std::size_t c = 0; c < configurations; ++c) {
                     sources.back()->read(record_slot(campaign, s, run, static_cast<int>(c)), slot);
-                    if (!read_slot(campaign, all_strata, codec, slot, {file, s, run, static_cast<int>(c)}, scratch))
+                    if (!checker.read(slot, {file, s, run, static_cast<int>(c)}, scratch))
                         throw InputError({file, 0, ""}, "an unfinished shard: it lacks run " + std::to_string(run) +
                                                             " of stratum " + all_strata[static_cast<std::size_t>(s)].label +
                                                             " (finish it with isbs run --shard … --resume)");

@@ -37,16 +37,14 @@ Layout layout_of(const Campaign& campaign) {
 
 /// True when every record of runs [begin, end) is already in the checkpoint.
 bool block_finished(const Campaign& campaign, const Checkpoint& checkpoint, const Layout& layout, long begin, long end) {
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::vector<Stratum> strata = campaign_strata(campaign);
+    const RecordChecker checker(campaign);
     std::vector<double> slot(layout.length);
     RunRecord scratch;
     for (int s = 0; s < layout.strata; ++s)
         for (long run = begin; run < end; ++run)
             for (std::size_t c = 0; c < layout.configurations; ++c) {
                 checkpoint.read(record_slot(campaign, s, run, static_cast<int>(c)), slot);
-                if (!read_slot(campaign, strata, codec, slot, {checkpoint.path(), s, run, static_cast<int>(c)}, scratch))
-                    return false;
+                if (!checker.read(slot, {checkpoint.path(), s, run, static_cast<int>(c)}, scratch)) return false;
             }
     return true;
 }
