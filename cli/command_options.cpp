@@ -31,7 +31,9 @@ void prepare_output_folder(const std::string& folder) {
     if (fs::exists(folder, error) && !fs::is_directory(folder, error))
         throw InputError({folder, 0, "--out"}, "not a folder (a file is in the way)");
     fs::create_directories(folder, error);
-    if (error) throw InputError({folder, 0, "--out"}, "cannot create the output folder: " + error.message());
+    // Another process (an MPI rank) may create it at the same moment: what counts is that it exists.
+    if (error && !fs::is_directory(folder))
+        throw InputError({folder, 0, "--out"}, "cannot create the output folder: " + error.message());
     if (::access(folder.c_str(), W_OK | X_OK) != 0)
         throw InputError({folder, 0, "--out"}, std::string("cannot write into the output folder: ") + std::strerror(errno));
 }

@@ -64,7 +64,7 @@ int run_run(const RunOptions& options) {
         // mpirun forwards Ctrl-C to every rank; rank 0 alone decides what stops.
         std::signal(SIGINT, SIG_IGN);
         std::signal(SIGTERM, SIG_IGN);
-        std::filesystem::create_directories(out + "/.ranks");
+        prepare_output_folder(out + "/.ranks");  // rank 0 may be creating `out` at the same moment
         run_campaign_mpi(campaign, nullptr, out + "/.ranks", threads, nullptr);
         return 0;
     }

@@ -10,7 +10,8 @@ mpi=(mpirun --allow-run-as-root --oversubscribe)
 strip() { sed '/"provenance"/,/},/d' "$1"; }
 "$isbs" run "$campaign" --out single >/dev/null 2>&1
 for np in 2 3; do
-  "${mpi[@]}" -np $np "$isbs" run "$campaign" --out np$np --threads 1 >/dev/null 2>&1
+  "${mpi[@]}" -np $np "$isbs" run "$campaign" --out np$np --threads 1 >np$np.log 2>&1 ||
+    { echo "mpirun -np $np failed:"; grep -v '^runs ' np$np.log; exit 1; }
   cmp single/runs.csv np$np/runs.csv
   cmp single/junit.xml np$np/junit.xml
   cmp single/cutsets.csv np$np/cutsets.csv
