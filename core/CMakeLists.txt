@@ -15,6 +15,7 @@ add_library(isbs_core
   controller.cpp
   input_error.cpp
   landing.cpp
+  landing_lane.cpp
   landing_metrics.cpp
   lqr.cpp
   parameter_table.cpp

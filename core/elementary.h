@@ -1,6 +1,7 @@
 #pragma once
 // Portable, deterministic atan and sin for the tyre magic formula (tyre.h), in
-// place of the C library's.
+// place of the C library's, generic over a double or SIMD lanes (lanes.h): each
+// lane computes exactly what the double version computes.
 //
 // Only +, −, ×, ÷, comparisons, integer operations and the exact sign-bit
 // operations std::fabs / std::copysign (inlined, no libm call), in a fixed order
@@ -19,6 +20,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+
+#include "lanes.h"
 
 namespace isbs::elementary {
 
@@ -131,13 +134,7 @@ inline constexpr double kAtanPoly[4] = {-0x1.55555555554edp-2, 0x1.99999997a1250
 inline constexpr double kSinMaxArgument = 1024.0;
 /// Below this, sin x = x (1 − x²/6 + …) rounds to x.
 inline constexpr double kSinTiny = 0x1p-26;
-/// Below these (π/4 and 3π/4, rounded) k = 0 and k = 1.
-inline constexpr double kPiOver4 = 0x1.921fb54442d18p-1;
-inline constexpr double k3PiOver4 = 0x1.2d97c7f3321d2p+1;
-/// π/2 = kPiOver2 + kPiOver2Tail + O(2^-108), for k = 1.
-inline constexpr double kPiOver2 = 0x1.921fb54442d18p+0;
-inline constexpr double kPiOver2Tail = 0x1.1a62633145c07p-54;
-/// Beyond 3π/4: k = round(|x| 2/π) by adding 1.5·2^52, which rounds a value in [0, 2^51) to an
+/// k = round(|x| 2/π) by adding 1.5·2^52, which rounds a value in [0, 2^51) to an
 /// integer and leaves it in the low mantissa bits; π/2 = hi + mid + lo + O(2^-141), where hi
 /// has 43 significant bits and mid 39, so that k·hi and k·mid are exact for k < 2^10.
 inline constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
@@ -156,8 +153,18 @@ inline constexpr double kSinCosPoly[2][6] = {
      0x1.1ee9e085e9817p-29, -0x1.8fa948822ea67p-37},
 };
 
-/// sin(r + k π/2) = sin r, cos r, −sin r, −cos r for k mod 4 = 0, 1, 2, 3.
-inline constexpr double kHalfTurnSign[2] = {1.0, -1.0};
+
+/// Lane by lane: the table entry table[index] of each lane (a gather).
+template <class T>
+inline T gather(const AtanOfCentre* table, const lanes::Bits<T>& index, double AtanOfCentre::*part) {
+    if constexpr (std::is_same_v<T, double>) {
+        return table[index].*part;
+    } else {
+        T v;
+        for (int i = 0; i < lanes::kWidth<T>; ++i) v[i] = table[index[i]].*part;
+        return v;
+    }
+}
 
 }  // namespace detail
 
@@ -168,88 +175,97 @@ inline constexpr double kHalfTurnSign[2] = {1.0, -1.0};
 /// atan(t) = atan(c) + atan(u) with u = (t − c)/(1 + t c), |u| ≤ 1/32 (t − c is
 /// exact inside the bins); atan(u) is a degree-9 odd minimax polynomial and
 /// atan(c) comes from a table, added as hi + lo. Branch-free.
-inline double atan(double x) {
+template <class T>
+inline T atan(const T& x) {
     using namespace detail;
-    const double t = std::fabs(x);
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(t);
-    const std::int64_t bin = static_cast<std::int64_t>(bits >> 49) - kAtanBinOffset;
+    using Bits = lanes::Bits<T>;
+    const T t = lanes::abs(x);
+    const Bits bits = lanes::to_bits(t);
+    // The bin from t's leading bits (t ≥ 0, so its bits order like t): bins 1 … 80, below
+    // bin 1 (t < 2^-5) and from kAtanLastBin on (t ≥ 2^5, ∞ and NaN included).
+    constexpr std::uint64_t kFirstBinBits = std::uint64_t{kAtanBinOffset + 1} << 49;
+    constexpr std::uint64_t kLastBinBits = std::uint64_t{kAtanBinOffset + kAtanLastBin} << 49;
+    const Bits bin = (bits >> 49) - std::uint64_t{kAtanBinOffset};
+    const auto below_bins = bits < kFirstBinBits;
+    const auto above_bins = bits >= kLastBinBits;
 
     // c = the middle of the bin (t's leading bits followed by a one), 0 below the bins and
-    // kAtanHugeCentre above them, selected with masks.
-    const std::uint64_t in_bins = 0 - std::uint64_t{bin >= 1 && bin < kAtanLastBin};
-    const std::uint64_t above_bins = 0 - std::uint64_t{bin >= kAtanLastBin};
-    const double c = std::bit_cast<double>((((bits & kAtanBinMask) | kAtanBinHalf) & in_bins) |
-                                           (std::bit_cast<std::uint64_t>(kAtanHugeCentre) & above_bins));
-    const auto index = static_cast<std::size_t>(std::clamp(bin, std::int64_t{0}, kAtanLastBin));
-    const AtanOfCentre& atan_c = kAtanOfCentre[index];
+    // kAtanHugeCentre above them.
+    const Bits zero = bits - bits;
+    const Bits c_bits = below_bins ? zero
+                        : above_bins ? zero + std::bit_cast<std::uint64_t>(kAtanHugeCentre)
+                                     : (bits & kAtanBinMask) | kAtanBinHalf;
+    const T c = lanes::from_bits<T>(c_bits);
+    const Bits index = below_bins ? zero : above_bins ? zero + std::uint64_t{kAtanLastBin} : bin;
+    const T atan_c_hi = gather<T>(kAtanOfCentre, index, &AtanOfCentre::hi);
+    const T atan_c_lo = gather<T>(kAtanOfCentre, index, &AtanOfCentre::lo);
     constexpr double kMax = std::numeric_limits<double>::max();
-    const double t_finite = kMax < t ? kMax : t;  // t = ∞ would give ∞/∞; NaN stays NaN
-    const double u = (t_finite - c) / (1.0 + t_finite * c);
+    const T t_finite = lanes::min(t, kMax);  // t = ∞ would give ∞/∞; NaN stays NaN
+    const T u = (t_finite - c) / (1.0 + t_finite * c);
 
     // head + head_err = atan_c.hi + u exactly (Fast2Sum: |atan_c.hi| ≥ |u| or atan_c.hi = 0).
-    const double head = atan_c.hi + u;
-    const double head_err = (atan_c.hi - head) + u;
-    const double z = u * u;
-    const double uz = u * z;
+    const T head = atan_c_hi + u;
+    const T head_err = (atan_c_hi - head) + u;
+    const T z = u * u;
+    const T uz = u * z;
     const double* p = kAtanPoly;
-    const double tail = uz * (p[0] + p[1] * z) + (uz * (z * z)) * (p[2] + p[3] * z);  // u z P(z)
-    return std::copysign(head + ((head_err + atan_c.lo) + tail), x);
+    const T tail = uz * (p[0] + p[1] * z) + (uz * (z * z)) * (p[2] + p[3] * z);  // u z P(z)
+    return lanes::copysign(head + ((head_err + atan_c_lo) + tail), x);
 }
 
 /// Sine: error < 0.9 ulp (measured) for |x| ≤ 1024, with sin(±0) = ±0 and
 /// sin(−x) = −sin(x) exactly there. For |x| > 1024, ±∞ and NaN it returns
 /// std::sin(x): accurate, but not bit-reproducible across C libraries.
 ///
-/// Method: r = |x| − k π/2 = s + c with k = round(|x| 2/π). For k ≤ 1 (|x| < 3π/4,
-/// the tyre model's range) directly, with π/2 in two parts (for k = 1 only the
-/// absolute error of r matters); beyond, Cody–Waite with π/2 in three parts and
-/// the first two products exact, to a relative 2^-69 (|r| ≥ 2^-60.5 for all
-/// doubles in range, the closest at x ≈ 29 π/2). Then ±sin r or ±cos r by
-/// k mod 4, from degree-13 / 14 minimax polynomials sharing one evaluation.
-/// Branches on the range of x and on k's parity: predictable while, as in the
-/// tyre model, consecutive arguments stay in the same quadrant.
-inline double sin(double x) {
+/// Method: r = |x| − k π/2 = s + c with k = round(|x| 2/π), by Cody–Waite with π/2
+/// in three parts and the first two products exact, to a relative 2^-69 (|r| ≥
+/// 2^-60.5 for all doubles in range, the closest at x ≈ 29 π/2); for k = 0 it is
+/// exactly s = |x|, c = 0. Then ±sin r or ±cos r by k mod 4, from degree-13 / 14
+/// minimax polynomials sharing one evaluation. Branch-free in range.
+template <class T>
+inline T sin(const T& x) {
     using namespace detail;
-    const double ax = std::fabs(x);
-    if (!(ax <= kSinMaxArgument)) return std::sin(x);
-    if (ax < kSinTiny) return x;
-
-    // r = |x| − k π/2 = s + c, quadrant = k mod 4.
-    double s, c;
-    std::uint64_t quadrant;
-    if (ax < kPiOver4) {  // k = 0
-        s = ax;
-        c = 0.0;
-        quadrant = 0;
-    } else if (ax < k3PiOver4) {  // k = 1
-        const double r1 = ax - kPiOver2;  // exact (Sterbenz)
-        s = r1 - kPiOver2Tail;
-        c = (r1 - s) - kPiOver2Tail;  // exact (Fast2Sum)
-        quadrant = 1;
-    } else {
-        const double shifted = ax * kTwoOverPi + kRoundShift;
-        const double k = shifted - kRoundShift;
-        quadrant = std::bit_cast<std::uint64_t>(shifted) & 3;  // k mod 4
-        const double r1 = ax - k * kPiOver2Hi;  // exact
-        const double p2 = k * kPiOver2Mid;      // exact
-        s = r1 - p2;
-        c = ((r1 - s) - p2) - k * kPiOver2Lo;  // (r1 − s) − p2 is exact (Fast2Sum)
+    const T ax = lanes::abs(x);
+    const auto out_of_range = !(ax <= kSinMaxArgument);
+    if (lanes::any(out_of_range)) {
+        if constexpr (std::is_same_v<T, double>) {
+            return std::sin(x);
+        } else {
+            T in_range_x = out_of_range ? lanes::splat<T>(0.0) : x;
+            T result = sin(in_range_x);
+            for (int i = 0; i < lanes::kWidth<T>; ++i)
+                if (out_of_range[i]) result[i] = std::sin(x[i]);
+            return result;
+        }
     }
 
-    const double z = s * s;
-    const double z2 = z * z;
-    const double half_z = 0.5 * z;
-    const double w = 1.0 - half_z;
-    const double* q = kSinCosPoly[quadrant & 1];
-    const double poly = ((q[0] + q[1] * z) + z2 * (q[2] + q[3] * z)) + (z2 * z2) * (q[4] + q[5] * z);
+    // r = |x| − k π/2 = s + c, quadrant = k mod 4.
+    const T shifted = ax * kTwoOverPi + kRoundShift;
+    const T k = shifted - kRoundShift;
+    const lanes::Bits<T> quadrant = lanes::to_bits(shifted) & std::uint64_t{3};
+    const T r1 = ax - k * kPiOver2Hi;  // exact
+    const T p2 = k * kPiOver2Mid;      // exact
+    const T s = r1 - p2;
+    const T c = ((r1 - s) - p2) - k * kPiOver2Lo;  // (r1 − s) − p2 is exact (Fast2Sum)
+
+    const auto cos_form = (quadrant & std::uint64_t{1}) != 0;
+    const T z = s * s;
+    const T z2 = z * z;
+    const T half_z = 0.5 * z;
+    const T w = 1.0 - half_z;
+    T q[6];
+    for (int i = 0; i < 6; ++i) q[i] = lanes::select<T>(cos_form, kSinCosPoly[1][i], kSinCosPoly[0][i]);
+    const T poly = ((q[0] + q[1] * z) + z2 * (q[2] + q[3] * z)) + (z2 * z2) * (q[4] + q[5] * z);
     // sin(s + c) ≈ s + (c w + s z S(z)), with w ≈ cos s;
     // cos(s + c) ≈ w + ((((1 − w) − z/2) − s c) + z² C(z)), where (1 − w) − z/2 is exact.
-    const bool cos_form = (quadrant & 1) != 0;
-    const double head = cos_form ? w : s;
-    const double tail = cos_form ? ((1.0 - w) - half_z) - s * c : c * w;
-    const double factor = cos_form ? z2 : s * z;
-    const double sign = kHalfTurnSign[quadrant >> 1] * std::copysign(1.0, x);  // ±1, so exact
-    return sign * head + (sign * tail + (sign * factor) * poly);
+    const T head = cos_form ? w : s;
+    const T tail = cos_form ? ((1.0 - w) - half_z) - s * c : c * w;
+    const T factor = cos_form ? z2 : s * z;
+    // sin(r + k π/2) = sin r, cos r, −sin r, −cos r for k mod 4 = 0, 1, 2, 3.
+    const T half_turn_sign = lanes::select<T>((quadrant & std::uint64_t{2}) != 0, -1.0, 1.0);
+    const T sign = half_turn_sign * lanes::copysign(lanes::splat<T>(1.0), x);  // ±1, so exact
+    const T result = sign * head + (sign * tail + (sign * factor) * poly);
+    return ax < kSinTiny ? x : result;
 }
 
 }  // namespace isbs::elementary

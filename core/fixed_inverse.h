@@ -1,39 +1,62 @@
 #pragma once
 // The inverse of a small fixed-size matrix by Gauss–Jordan elimination with partial
 // (row) pivoting, in plain loops the compiler unrolls: no dynamic-size blocked
-// kernels for a 7×7 (Eigen's PartialPivLU.inverse() spends most of its time there).
-// The order of operations is fixed, so the bits are the same on every machine.
+// kernels for a 7×7. Generic over the number type (a double, or SIMD lanes: each
+// lane picks its own pivots, by masks). The order of operations is fixed, so the
+// bits are the same on every machine and in every lane.
 
-#include <cmath>
-#include <utility>
+#include <array>
+#include <cstddef>
 
-#include <Eigen/Core>
+#include "lanes.h"
 
 namespace isbs {
 
-/// A⁻¹ for an N×N matrix A. A singular A gives non-finite entries (a division by a
-/// zero pivot), which the integrator's step control rejects like any failed step.
-template <int N>
-Eigen::Matrix<double, N, N> fixed_inverse(Eigen::Matrix<double, N, N> a) {
-    Eigen::Matrix<double, N, N> inverse = Eigen::Matrix<double, N, N>::Identity();
-    for (int column = 0; column < N; ++column) {
-        // The row with the largest |entry| in this column, from the diagonal down.
-        int pivot = column;
-        for (int row = column + 1; row < N; ++row)
-            if (std::fabs(a(row, column)) > std::fabs(a(pivot, column))) pivot = row;
-        if (pivot != column) {
-            a.row(column).swap(a.row(pivot));
-            inverse.row(column).swap(inverse.row(pivot));
+template <class T, std::size_t N>
+using SquareOf = std::array<std::array<T, N>, N>;
+
+/// A⁻¹ for an N×N matrix A (rows). A singular A gives non-finite entries (a division by
+/// a zero pivot), which the integrator's step control rejects like any failed step.
+template <class T, std::size_t N>
+SquareOf<T, N> fixed_inverse(SquareOf<T, N> a) {
+    SquareOf<T, N> inverse;
+    for (std::size_t row = 0; row < N; ++row)
+        for (std::size_t column = 0; column < N; ++column)
+            inverse[row][column] = lanes::splat<T>(row == column ? 1.0 : 0.0);
+    for (std::size_t column = 0; column < N; ++column) {
+        // Per lane, the first row with the largest |entry| in this column, from the diagonal down.
+        T largest = lanes::abs(a[column][column]);
+        T pivot = lanes::splat<T>(static_cast<double>(column));
+        for (std::size_t row = column + 1; row < N; ++row) {
+            const T magnitude = lanes::abs(a[row][column]);
+            const auto larger = magnitude > largest;
+            largest = larger ? magnitude : largest;
+            pivot = lanes::select<T>(larger, static_cast<double>(row), pivot);
         }
-        const double scale = 1.0 / a(column, column);
-        a.row(column) *= scale;
-        inverse.row(column) *= scale;
-        for (int row = 0; row < N; ++row) {
+        if (lanes::any(pivot != static_cast<double>(column))) {
+            for (std::size_t row = column + 1; row < N; ++row) {
+                const auto swap = pivot == static_cast<double>(row);
+                for (std::size_t k = 0; k < N; ++k) {
+                    const T a_top = a[column][k], inverse_top = inverse[column][k];
+                    a[column][k] = swap ? a[row][k] : a_top;
+                    a[row][k] = swap ? a_top : a[row][k];
+                    inverse[column][k] = swap ? inverse[row][k] : inverse_top;
+                    inverse[row][k] = swap ? inverse_top : inverse[row][k];
+                }
+            }
+        }
+        // Columns left of `column` are already those of the identity and are not read again.
+        const T scale = 1.0 / a[column][column];
+        for (std::size_t k = column + 1; k < N; ++k) a[column][k] = a[column][k] * scale;
+        for (std::size_t k = 0; k < N; ++k) inverse[column][k] = inverse[column][k] * scale;
+        for (std::size_t row = 0; row < N; ++row) {
             if (row == column) continue;
-            const double factor = a(row, column);
-            if (factor == 0.0) continue;
-            a.row(row) -= factor * a.row(column);
-            inverse.row(row) -= factor * inverse.row(column);
+            const T factor = a[row][column];
+            const auto eliminate = factor != 0.0;
+            for (std::size_t k = column + 1; k < N; ++k)
+                a[row][k] = eliminate ? a[row][k] - factor * a[column][k] : a[row][k];
+            for (std::size_t k = 0; k < N; ++k)
+                inverse[row][k] = eliminate ? inverse[row][k] - factor * inverse[column][k] : inverse[row][k];
         }
     }
     return inverse;

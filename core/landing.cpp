@@ -1,10 +1,6 @@
 #include "landing.h"
 
-#include <cmath>
-
-#include "controller.h"
-#include "landing_metrics.h"
-#include "plant.h"
+#include "landing_lane.h"
 
 namespace isbs {
 
@@ -39,56 +35,22 @@ IntegratorSettings reference_integrator_settings() {
 LandingResult simulate_landing(const Parameters& plant, const ControllerDesign& design,
                                const IntegratorSettings& settings, LandingWorkspace& workspace,
                                TickObserver* observer, LandingHooks* hooks) {
-    const Parameters& nominal = design.nominal;
-    const double period_s = nominal.controller.period_s;
-    const auto max_ticks = static_cast<std::size_t>(std::ceil(plant.run.max_time_s / period_s)) + 2;
-    if (workspace.brake_pressure_samples.capacity() < max_ticks) workspace.brake_pressure_samples.reserve(max_ticks);
-
+    LandingLane lane(plant, design, workspace, observer, hooks);
     AntiSkidController controller(design);
-    RosenbrockIntegrator integrator(settings, state_scales(plant));
-    LandingMetrics metrics(plant, nominal.metrics, period_s, workspace.brake_pressure_samples);
-    LandingResult result;
-
-    State y = initial_state(plant);
-    PlantInputs held;
-    ControllerCommand command;
-    const auto rates = [&](const State& state) { return derivatives(plant, state, held); };
-
-    for (long tick = 0;; ++tick) {
-        const double t = static_cast<double>(tick) * period_s;
-        if (t < plant.run.hold_speed_time_s) y[kGroundSpeed] = plant.run.touchdown_speed_mps;
-
-        metrics.sample_state(t, y);
-        const bool stopped = y[kGroundSpeed] <= plant.run.stop_speed_mps;
-        const bool overrun = plant.run.max_distance_m > 0 && y[kDistance] > plant.run.max_distance_m;
-        if (stopped || overrun || t >= plant.run.max_time_s) {
-            result.stopped = stopped;
-            result.status = stopped ? LandingStatus::ok : overrun ? LandingStatus::overrun : LandingStatus::not_stopped;
-            if (observer) observer->on_tick({t, y, held, command});
-            break;
-        }
-
-        // Sensors → controller → faults and backup sources → held inputs for the next period.
-        const SensedSignals sensed =
-            hooks ? hooks->sense(tick, t, y) : SensedSignals{y[kGroundSpeed], y[kWheelSpeed]};
-        command = controller.update(t, sensed.ground_speed_mps, sensed.wheel_speed_radps);
-        PlantModifiers modifiers = held.modifiers;
-        if (hooks) hooks->modify(tick, t, y, sensed, command, modifiers);
-        if (command.braking != held.shutoff_open || !(modifiers == held.modifiers)) integrator.invalidate_jacobian();
-        held.pressure_command_pa = command.pressure_command_pa;
-        held.shutoff_open = command.braking;
-        held.modifiers = modifiers;
-        metrics.sample_command(t, y, command);
-        if (observer) observer->on_tick({t, y, held, command});
-
-        if (!integrator.advance(rates, y, period_s)) {
-            result.status = LandingStatus::numerical_failure;
-            break;
-        }
+    Rosenbrock<double> integrator(settings, to_array(state_scales(plant)));
+    const PlantOf<double> coefficients = plant_of(plant);
+    PlantInputsOf<double> inputs;
+    SensedSignals sensed;
+    while (lane.sense(sensed)) {
+        lane.command(controller.update(lane.time_s(), sensed.ground_speed_mps, sensed.wheel_speed_radps));
+        if (lane.inputs_switched()) integrator.invalidate_jacobian(true);
+        inputs = inputs_of(lane.held());
+        StateOf<double> y = to_array(lane.state());
+        const bool integrated = integrator.advance(PlantProblem<double>{coefficients, inputs}, y, lane.period_s());
+        lane.state() = to_state(y);
+        lane.end_period(integrated);
     }
-    result.integrator = integrator.stats();
-    metrics.finish(result);
-    return result;
+    return lane.finish(integrator.stats());
 }
 
 LandingResult simulate_landing(const Parameters& scenario, TickObserver* observer) {

@@ -4,88 +4,116 @@
 // Field values come only from the parameter table (parameter_table.h): the
 // table's defaults, then a scenario file, then `--set` overrides. Nothing else in
 // the code holds a parameter value.
+//
+// The structs the plant reads are templates over the number type (`…Of<Real>`):
+// double here, SIMD lanes of W landings' values in the batched integrator
+// (plant.h, PlantOf), with the same field names so that each law is written once.
 
 namespace isbs {
 
-struct Environment {
-    double gravity_mps2;
-    double air_density_kgpm3;
+template <class Real = double>
+struct EnvironmentOf {
+    Real gravity_mps2;
+    Real air_density_kgpm3;
 };
+using Environment = EnvironmentOf<>;
 
-struct Aircraft {
-    double mass_kg;            ///< mass carried by the braked wheel
-    double wing_area_m2;       ///< wing area share of that wheel
-    double drag_coefficient;   ///< C_D during the ground roll
-    double lift_coefficient;   ///< C_L during the ground roll
-    double rolling_f0;         ///< rolling resistance, constant part
-    double rolling_f1_spm;     ///< rolling resistance, speed part [s/m]
-    double fixed_load_n;       ///< fixed vertical load (test bench); 0: M g − F_L
+template <class Real = double>
+struct AircraftOf {
+    Real mass_kg;            ///< mass carried by the braked wheel
+    Real wing_area_m2;       ///< wing area share of that wheel
+    Real drag_coefficient;   ///< C_D during the ground roll
+    Real lift_coefficient;   ///< C_L during the ground roll
+    Real rolling_f0;         ///< rolling resistance, constant part
+    Real rolling_f1_spm;     ///< rolling resistance, speed part [s/m]
+    Real fixed_load_n;       ///< fixed vertical load (test bench); 0: M g − F_L
 };
+using Aircraft = AircraftOf<>;
 
-struct Wheel {
-    double radius_m;
-    double inertia_kgm2;
-    double slip_speed_floor_mps;  ///< s = (v − ωR)/max(v, floor)
+template <class Real = double>
+struct WheelOf {
+    Real radius_m;
+    Real inertia_kgm2;
+    Real slip_speed_floor_mps;  ///< s = (v − ωR)/max(v, floor)
 };
+using Wheel = WheelOf<>;
 
 /// Magic-formula coefficients μ(s) = D sin(C atan(B s − E (B s − atan(B s)))).
-struct TyreRunway {
-    double B, C, D, E;
+template <class Real = double>
+struct TyreRunwayOf {
+    Real B, C, D, E;
 };
+using TyreRunway = TyreRunwayOf<>;
 
-struct Brake {
-    double torque_gain_nmpa;   ///< k_T = f_c R_b A_b N_f
-    double return_pressure_pa;
-    double omega_eps_radps;    ///< friction regularisation speed
+template <class Real = double>
+struct BrakeOf {
+    Real torque_gain_nmpa;   ///< k_T = f_c R_b A_b N_f
+    Real return_pressure_pa;
+    Real omega_eps_radps;    ///< friction regularisation speed
 };
+using Brake = BrakeOf<>;
 
-struct Pump {
-    double displacement_m3prev;
-    double gear_ratio;
-    double eta_volumetric;
-    double eta_mechanical;
-    double set_pressure_pa;
-    double regulation_band_pa;
-    double swash_time_constant_s;
+template <class Real = double>
+struct PumpOf {
+    Real displacement_m3prev;
+    Real gear_ratio;
+    Real eta_volumetric;
+    Real eta_mechanical;
+    Real set_pressure_pa;
+    Real regulation_band_pa;
+    Real swash_time_constant_s;
 };
+using Pump = PumpOf<>;
 
-struct Relief {
-    double crack_pressure_pa;
-    double gain_m3pspa;
+template <class Real = double>
+struct ReliefOf {
+    Real crack_pressure_pa;
+    Real gain_m3pspa;
 };
+using Relief = ReliefOf<>;
 
-struct Supply {
-    double line_volume_m3;
-    double initial_pressure_pa;
+template <class Real = double>
+struct SupplyOf {
+    Real line_volume_m3;
+    Real initial_pressure_pa;
 };
+using Supply = SupplyOf<>;
 
-struct Fluid {
-    double bulk_modulus_pa;
+template <class Real = double>
+struct FluidOf {
+    Real bulk_modulus_pa;
 };
+using Fluid = FluidOf<>;
 
-struct Accumulator {
-    double gas_volume_m3;      ///< V0, gas volume at precharge
-    double precharge_pa;       ///< p0
-    double polytropic_exponent;
+template <class Real = double>
+struct AccumulatorOf {
+    Real gas_volume_m3;      ///< V0, gas volume at precharge
+    Real precharge_pa;       ///< p0
+    Real polytropic_exponent;
 };
+using Accumulator = AccumulatorOf<>;
 
-struct Servo {
-    double pilot_leak_m3pspa;
-    double flow_gain_m3pssqrtpa;
-    double time_constant_s;
-    double feedback_gain;
-    double feedback_reference_pa;
-    double orifice_eps_pa;
+template <class Real = double>
+struct ServoOf {
+    Real pilot_leak_m3pspa;
+    Real flow_gain_m3pssqrtpa;
+    Real time_constant_s;
+    Real feedback_gain;
+    Real feedback_reference_pa;
+    Real orifice_eps_pa;
 };
+using Servo = ServoOf<>;
 
-struct Actuator {
-    double volume_m3;
-    double gap_volume_m3;
-    double contact_pressure_pa;
-    double compliance_m3ppa;
-    double leak_m3pspa;
-    double contact_width_pa;
+template <class Real = double>
+struct ActuatorOf {
+    Real volume_m3;
+    Real gap_volume_m3;
+    Real contact_pressure_pa;
+    Real compliance_m3ppa;
+    Real leak_m3pspa;
+    Real contact_width_pa;
 };
+using Actuator = ActuatorOf<>;
 
 struct ControllerParameters {
     double period_s;
@@ -132,9 +160,11 @@ struct BackupMotorParameters {
     MotorParameters motor;
 };
 
-struct MotorLawParameters {
-    double pressure_floor_pa;          ///< the power law's p_s floor: η P_max / max(p_s, floor)
+template <class Real = double>
+struct MotorLawParametersOf {
+    Real pressure_floor_pa;          ///< the power law's p_s floor: η P_max / max(p_s, floor)
 };
+using MotorLawParameters = MotorLawParametersOf<>;
 
 struct CentralParameters {
     double switch_time_s;              ///< selector-valve delay from the monitor trip

@@ -7,22 +7,26 @@ namespace isbs {
 
 /// An electric motor driving its own pump into the supply node:
 /// Q = min(Q_max, η P_max / max(p_s, p_floor)) · ε_ss(p_s).
-struct MotorSource {
-    double power_max_w = 0.0;
-    double flow_max_m3ps = 0.0;
-    double efficiency = 0.0;
+template <class Real = double>
+struct MotorSourceOf {
+    Real power_max_w{};
+    Real flow_max_m3ps{};
+    Real efficiency{};
 
-    bool operator==(const MotorSource&) const = default;
+    bool operator==(const MotorSourceOf&) const = default;
 };
+using MotorSource = MotorSourceOf<>;
 
 /// The aircraft central hydraulic line through a selector valve:
 /// Q = K_line · max(0, sqrt_ε(p_central − p_s)).
-struct CentralSource {
-    double supply_pressure_pa = 0.0;
-    double line_gain_m3pssqrtpa = 0.0;
+template <class Real = double>
+struct CentralSourceOf {
+    Real supply_pressure_pa{};
+    Real line_gain_m3pssqrtpa{};
 
-    bool operator==(const CentralSource&) const = default;
+    bool operator==(const CentralSourceOf&) const = default;
 };
+using CentralSource = CentralSourceOf<>;
 
 struct PlantModifiers {
     bool pump_drive_intact = true;            ///< false: the ISBS pump delivers no flow and takes no torque

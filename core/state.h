@@ -1,6 +1,8 @@
 #pragma once
 // The continuous state of one landing roll (MODEL.md §1), SI units.
 
+#include <array>
+
 #include <Eigen/Core>
 
 namespace isbs {
@@ -8,6 +10,24 @@ namespace isbs {
 constexpr int kStateSize = 7;
 using State = Eigen::Matrix<double, kStateSize, 1>;
 using StateMatrix = Eigen::Matrix<double, kStateSize, kStateSize>;
+
+/// The state in a number type T (a double, or SIMD lanes of W landings: lanes.h), and
+/// a 7×7 matrix of T as rows, M[row][column].
+template <class T>
+using StateOf = std::array<T, kStateSize>;
+template <class T>
+using MatrixOf = std::array<StateOf<T>, kStateSize>;
+
+inline StateOf<double> to_array(const State& y) {
+    StateOf<double> a;
+    for (int i = 0; i < kStateSize; ++i) a[static_cast<std::size_t>(i)] = y[i];
+    return a;
+}
+inline State to_state(const StateOf<double>& a) {
+    State y;
+    for (int i = 0; i < kStateSize; ++i) y[i] = a[static_cast<std::size_t>(i)];
+    return y;
+}
 
 /// Index of each state in State.
 enum StateIndex : int {

@@ -1,37 +1,53 @@
 #pragma once
 // Tyre–runway friction (MODEL.md §2): the magic formula, shared by the plant and
-// the controller's nominal model.
-
-#include <cmath>
+// the controller's nominal model. Each law is generic over the number type (a
+// double, or SIMD lanes of W landings: lanes.h) and over the parameter struct
+// (Parameters or PlantOf<T>, which name their fields alike).
 
 #include "elementary.h"
+#include "lanes.h"
 #include "parameters.h"
 
 namespace isbs {
 
 /// μ(s) = D sin(C atan(B s − E (B s − atan(B s)))), with the portable atan and sin
 /// of elementary.h (the same bits on every machine, whatever its C library).
-inline double magic_formula(const TyreRunway& c, double slip) {
-    const double bs = c.B * slip;
+template <class R, class T>
+inline T magic_formula(const TyreRunwayOf<R>& c, const T& slip) {
+    const T bs = c.B * slip;
     return c.D * elementary::sin(c.C * elementary::atan(bs - c.E * (bs - elementary::atan(bs))));
 }
 
+/// dμ/ds = D C cos(C atan φ) φ'(s) / (1 + φ²), φ = B s − E (B s − atan(B s)),
+/// φ' = B − E (B − B / (1 + (B s)²)); cos θ as sin(θ + π/2).
+template <class R, class T>
+inline T magic_formula_slope(const TyreRunwayOf<R>& c, const T& slip) {
+    const T bs = c.B * slip;
+    const T phi = bs - c.E * (bs - elementary::atan(bs));
+    const T dphi = c.B - c.E * (c.B - c.B / (1.0 + bs * bs));
+    const T cosine = elementary::sin(c.C * elementary::atan(phi) + 0x1.921fb54442d18p+0);
+    return c.D * c.C * cosine * dphi / (1.0 + phi * phi);
+}
+
 /// Aerodynamic dynamic pressure q = ½ ρ v² [Pa].
-inline double dynamic_pressure_pa(const Environment& env, double speed_mps) {
+template <class E, class T>
+inline T dynamic_pressure_pa(const E& env, const T& speed_mps) {
     return 0.5 * env.air_density_kgpm3 * speed_mps * speed_mps;
 }
 
 /// Vertical tyre load: the fixed load where the scenario has one, else max(0, M g − q C_L S) [N].
-inline double vertical_load_n(const Parameters& p, double speed_mps) {
-    if (p.aircraft.fixed_load_n > 0) return p.aircraft.fixed_load_n;
-    const double lift_n = dynamic_pressure_pa(p.env, speed_mps) * p.aircraft.lift_coefficient * p.aircraft.wing_area_m2;
-    return std::fmax(0.0, p.aircraft.mass_kg * p.env.gravity_mps2 - lift_n);
+template <class P, class T>
+inline T vertical_load_n(const P& p, const T& speed_mps) {
+    const T lift_n = dynamic_pressure_pa(p.env, speed_mps) * p.aircraft.lift_coefficient * p.aircraft.wing_area_m2;
+    const T free_load_n = lanes::max(0.0, p.aircraft.mass_kg * p.env.gravity_mps2 - lift_n);
+    return lanes::select<T>(p.aircraft.fixed_load_n > 0.0, p.aircraft.fixed_load_n, free_load_n);
 }
 
 /// Slip ratio s = (v − ωR) / max(v, floor), braking positive.
-inline double slip_ratio(const Parameters& p, double ground_speed_mps, double wheel_speed_radps) {
+template <class P, class T>
+inline T slip_ratio(const P& p, const T& ground_speed_mps, const T& wheel_speed_radps) {
     return (ground_speed_mps - wheel_speed_radps * p.wheel.radius_m) /
-           std::fmax(ground_speed_mps, p.wheel.slip_speed_floor_mps);
+           lanes::max(ground_speed_mps, p.wheel.slip_speed_floor_mps);
 }
 
 }  // namespace isbs

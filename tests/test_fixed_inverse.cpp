@@ -13,6 +13,21 @@
 
 using Matrix7 = Eigen::Matrix<double, 7, 7>;
 
+namespace {
+
+Matrix7 fixed_inverse(const Matrix7& a) {
+    isbs::SquareOf<double, 7> rows;
+    for (std::size_t i = 0; i < 7; ++i)
+        for (std::size_t j = 0; j < 7; ++j) rows[i][j] = a(static_cast<int>(i), static_cast<int>(j));
+    const isbs::SquareOf<double, 7> inverse = isbs::fixed_inverse<double, 7>(rows);
+    Matrix7 result;
+    for (std::size_t i = 0; i < 7; ++i)
+        for (std::size_t j = 0; j < 7; ++j) result(static_cast<int>(i), static_cast<int>(j)) = inverse[i][j];
+    return result;
+}
+
+}  // namespace
+
 TEST_CASE("the fixed-size inverse gives the identity back and agrees with Eigen's LU", "[integrator][inverse]") {
     std::mt19937_64 generator(3);
     std::uniform_real_distribution<double> entry(-1.0, 1.0);
@@ -21,7 +36,7 @@ TEST_CASE("the fixed-size inverse gives the identity back and agrees with Eigen'
         for (int i = 0; i < 7; ++i)
             for (int j = 0; j < 7; ++j) a(i, j) = entry(generator) * std::pow(10.0, (i + j) % 5 - 2);  // scaled rows/columns
         a.diagonal().array() += 3.0;
-        const Matrix7 inverse = isbs::fixed_inverse<7>(a);
+        const Matrix7 inverse = fixed_inverse(a);
         const double condition = a.norm() * inverse.norm();
         INFO("trial " << trial << ", condition ~" << condition);
         CHECK((a * inverse - Matrix7::Identity()).cwiseAbs().maxCoeff() < 1e-14 * condition);
@@ -33,9 +48,9 @@ TEST_CASE("the fixed-size inverse gives the identity back and agrees with Eigen'
 TEST_CASE("the fixed-size inverse pivots past a zero diagonal and flags a singular matrix", "[integrator][inverse]") {
     Matrix7 permutation = Matrix7::Zero();  // a cyclic shift: every diagonal entry is 0
     for (int i = 0; i < 7; ++i) permutation(i, (i + 1) % 7) = 2.0;
-    const Matrix7 inverse = isbs::fixed_inverse<7>(permutation);
+    const Matrix7 inverse = fixed_inverse(permutation);
     CHECK((permutation * inverse - Matrix7::Identity()).cwiseAbs().maxCoeff() == 0.0);
     Matrix7 singular = Matrix7::Identity();
     singular(4, 4) = 0.0;
-    CHECK_FALSE(isbs::fixed_inverse<7>(singular).allFinite());
+    CHECK_FALSE(fixed_inverse(singular).allFinite());
 }
