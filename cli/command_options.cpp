@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "batch_landing.h"
 #include "input_error.h"
 
 namespace isbs::cli {
@@ -23,6 +24,22 @@ void add_threads_option(CLI::App& app, int& threads, const std::string& help) {
             return "a whole number from 1 to " + std::to_string(kMaxThreads) + ", got '" + text + "'";
         },
         "1 … " + std::to_string(kMaxThreads)));
+}
+
+void add_lanes_option(CLI::App& app, int& width) {
+    std::string choices;
+    for (const int w : available_lane_widths()) choices += (choices.empty() ? "" : ", ") + std::to_string(w);
+    app.add_option("--lanes", width,
+                   "landings integrated at once in SIMD lanes (" + choices + "; default the widest, " +
+                       std::to_string(widest_lane_width()) + "); the results are the same bits at every width")
+        ->check(CLI::Validator(
+            [choices](std::string& text) -> std::string {
+                int value = 0;
+                const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+                if (error == std::errc() && end == text.data() + text.size() && lane_width_available(value)) return "";
+                return "one of the lane widths this CPU runs (" + choices + "), got '" + text + "'";
+            },
+            choices));
 }
 
 void prepare_output_folder(const std::string& folder) {

@@ -15,6 +15,10 @@ inline constexpr int kMaxThreads = 1024;
 /// `--threads N`, a whole number from 1 to kMaxThreads.
 void add_threads_option(CLI::App& app, int& threads, const std::string& help = "OpenMP threads (default: all cores)");
 
+/// `--lanes W`: landings integrated at once in SIMD lanes, one of the widths this CPU
+/// runs (1 = one at a time); `width` keeps its value (the widest) when not given.
+void add_lanes_option(CLI::App& app, int& width);
+
 /// Creates `folder` (and its parents) and checks that files can be written into it;
 /// InputError naming it and the reason otherwise (a file in the way, no permission).
 /// Creates nothing when the check fails before the folder exists.

@@ -12,6 +12,7 @@ configure_file(builtin_scenarios.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scen
 
 add_library(isbs_core
   atomic_file.cpp
+  batch_landing.cpp
   controller.cpp
   input_error.cpp
   landing.cpp
@@ -29,3 +30,18 @@ add_library(isbs_core
 add_library(isbs::core ALIAS isbs_core)
 target_include_directories(isbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(isbs_core PUBLIC Eigen3::Eigen isbs_compile_options PRIVATE tomlplusplus::tomlplusplus)
+
+# The lane kernels (lane_kernel.cpp), one object library per SIMD width, each compiled
+# with its instruction set and reached only through the runtime check of batch_landing.cpp.
+# (-mfma only because Eigen's headers demand it next to -mavx512f; -ffp-contract=off keeps
+# every a·b + c two roundings, and tests/check_lane_kernels.sh finds no fused instruction.)
+foreach(width_flags IN ITEMS "2;" "4;-mavx2" "8;-mavx512f;-mavx512dq;-mfma")
+  list(POP_FRONT width_flags width)
+  add_library(isbs_lanes_w${width} OBJECT lane_kernel.cpp)
+  target_compile_definitions(isbs_lanes_w${width} PRIVATE ISBS_LANE_WIDTH=${width})
+  target_compile_options(isbs_lanes_w${width} PRIVATE ${width_flags})
+  target_include_directories(isbs_lanes_w${width} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(isbs_lanes_w${width} PRIVATE Eigen3::Eigen isbs_compile_options)
+  set_target_properties(isbs_lanes_w${width} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_sources(isbs_core PRIVATE $<TARGET_OBJECTS:isbs_lanes_w${width}>)
+endforeach()

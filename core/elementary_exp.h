@@ -65,9 +65,12 @@ inline T exp(const T& x) {
 /// (e^x − 1, where the subtraction cancels at most one bit).
 template <class T>
 inline T expm1(const T& x) {
-    const T series = x + detail::expm1_tail(x);
-    const T direct = exp(x) - 1.0;
-    return lanes::abs(x) <= 0.35 ? series : direct;
+    // Lanes compute only the forms some lane needs; each lane gets the one its |x| selects.
+    const auto small = lanes::abs(x) <= 0.35;
+    T result = lanes::splat<T>(0.0);
+    if (!lanes::all(small)) result = exp(x) - 1.0;
+    if (lanes::any(small)) result = small ? x + detail::expm1_tail(x) : result;
+    return result;
 }
 
 /// Natural logarithm: error < 1 ulp (measured) for x > 0; log(0) = −∞, log(∞) = ∞,

@@ -108,6 +108,12 @@ inline bool any(const M& m) {
     }
 }
 
+/// True if every lane of m is true.
+template <class M>
+inline bool all(const M& m) {
+    return !any(!m);
+}
+
 /// The bit pattern of each lane, and back.
 template <class T>
 inline Bits<T> to_bits(const T& x) {
@@ -134,7 +140,7 @@ inline T sqrt(const T& x) {
     else if constexpr (kWidth<T> == 4)
         return _mm256_sqrt_pd(x);
     else
-        return _mm512_sqrt_pd(x);
+        return _mm512_maskz_sqrt_pd(0xFF, x);  // (the unmasked form warns in GCC 12's header)
 }
 
 inline constexpr std::uint64_t kSignBit = std::uint64_t{1} << 63;

@@ -81,17 +81,18 @@ PlantOf<double> plant_of(const Parameters& p);
 /// The held inputs of one period as numbers.
 PlantInputsOf<double> inputs_of(const PlantInputs& u);
 
-/// Writes `one` (a struct of doubles) into lane `lane` of `lanes` (the same struct of T).
+/// Writes `one` (a struct of doubles) into lane `lane` of `lanes` (the same struct of T):
+/// field k of lane i is the double at byte (k W + i) · 8 of `lanes`.
 template <class T, template <class> class Struct>
 void set_lane(Struct<T>& lanes, int lane, const Struct<double>& one) {
     constexpr std::size_t kFields = sizeof(Struct<double>) / sizeof(double);
+    constexpr std::size_t kWidth = sizeof(T) / sizeof(double);
     static_assert(std::is_trivially_copyable_v<Struct<T>> && sizeof(Struct<T>) == kFields * sizeof(T));
-    double values[kFields];
-    T wide[kFields];
-    std::memcpy(values, &one, sizeof values);
-    std::memcpy(wide, &lanes, sizeof wide);
-    for (std::size_t i = 0; i < kFields; ++i) lanes::set_lane(wide[i], lane, values[i]);
-    std::memcpy(&lanes, wide, sizeof wide);
+    auto* wide = reinterpret_cast<unsigned char*>(&lanes);
+    const auto* values = reinterpret_cast<const unsigned char*>(&one);
+    for (std::size_t k = 0; k < kFields; ++k)
+        std::memcpy(wide + (k * kWidth + static_cast<std::size_t>(lane)) * sizeof(double), values + k * sizeof(double),
+                    sizeof(double));
 }
 
 /// dy/dt at (p, y, u); fills `out` with the intermediate quantities.
@@ -125,10 +126,13 @@ StateOf<T> plant_rates(const PlantOf<T>& p, const StateOf<T>& y, const PlantInpu
     out.pump_flow_m3ps = lanes::select<T>(intact, pump_flow_m3ps(p.pump, eps, omega), 0.0);
     out.pump_shaft_torque_nm = lanes::select<T>(intact, pump_shaft_torque_nm(p.pump, eps, p_s), 0.0);
     out.relief_flow_m3ps = relief_flow_m3ps(p.relief, p_s) + u.extra_supply_leak_m3pspa * p_s;
-    const T motor = motor_flow_m3ps(u.motor, p.pump, p.motors.pressure_floor_pa, p_s);
-    const T central = central_flow_m3ps(u.central, p.servo.orifice_eps_pa, p_s);
-    out.backup_flow_m3ps = (0.0 + lanes::select<T>(u.motor_on != 0.0, motor, 0.0)) +
-                           lanes::select<T>(u.central_connected != 0.0, central, 0.0);
+    // Backup sources are evaluated only when some lane has one on (each lane selects its own).
+    const auto motor_on = u.motor_on != 0.0;
+    const auto central_on = u.central_connected != 0.0;
+    T motor = lanes::splat<T>(0.0), central = motor;
+    if (lanes::any(motor_on)) motor = motor_flow_m3ps(u.motor, p.pump, p.motors.pressure_floor_pa, p_s);
+    if (lanes::any(central_on)) central = central_flow_m3ps(u.central, p.servo.orifice_eps_pa, p_s);
+    out.backup_flow_m3ps = (0.0 + lanes::select<T>(motor_on, motor, 0.0)) + lanes::select<T>(central_on, central, 0.0);
     out.pilot_leak_m3ps =
         lanes::select<T>(servo_supplied, u.pilot_leak_factor * p.servo.pilot_leak_m3pspa * p_s, 0.0);
     out.servo_flow_m3ps = lanes::select<T>(servo_supplied, servo_flow_m3ps(p.servo, x_v, p_s, p_b), 0.0);
@@ -204,11 +208,11 @@ void plant_jacobian(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsO
     const auto from_supply = x_v >= 0.0;
     const T relief_dps = lanes::select<T>(p_s > p.relief.crack_pressure_pa, p.relief.gain_m3pspa, 0.0) +
                          u.extra_supply_leak_m3pspa;
-    T motor_dps, central_dps;
-    const T motor = motor_flow_m3ps(u.motor, p.pump, p.motors.pressure_floor_pa, p_s, &motor_dps);
-    const T central = central_flow_m3ps(u.central, p.servo.orifice_eps_pa, p_s, &central_dps);
     const auto motor_on = u.motor_on != 0.0;
     const auto central_on = u.central_connected != 0.0;
+    T motor = zero, central = zero, motor_dps = zero, central_dps = zero;
+    if (lanes::any(motor_on)) motor = motor_flow_m3ps(u.motor, p.pump, p.motors.pressure_floor_pa, p_s, &motor_dps);
+    if (lanes::any(central_on)) central = central_flow_m3ps(u.central, p.servo.orifice_eps_pa, p_s, &central_dps);
     const T backup = (0.0 + lanes::select<T>(motor_on, motor, 0.0)) + lanes::select<T>(central_on, central, 0.0);
     const T backup_dps = lanes::select<T>(motor_on, motor_dps, 0.0) + lanes::select<T>(central_on, central_dps, 0.0);
     const T pilot_dps = lanes::select<T>(servo_supplied, u.pilot_leak_factor * p.servo.pilot_leak_m3pspa, 0.0);
