@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <functional>
+#include <limits>
 #include <mutex>
 
+#include "batch_landing.h"
 #include "outcomes.h"
 #include "record_reader.h"
 #include "run.h"
@@ -37,20 +40,16 @@ struct CampaignContext {
           sampler(c) {}
 };
 
-/// One thread's reusable storage.
-struct Worker {
+/// Storage for the twins a thread simulates.
+struct TwinScratch {
     LandingWorkspace workspace;
-    SampledRun sampled;
-    RunRecord record;
-    RunSpec twin_spec;
-    std::vector<double> slots;
+    RunSpec spec;
 };
 
-/// Fills `worker.record.twin` (STATISTICS.md "Twin"): the run itself when no fault
-/// acts in its configuration; the no-fault stratum's run in stratified mode (read
-/// back with the records); otherwise simulated when the run needs it.
-void attach_twin(const CampaignContext& context, Worker& worker) {
-    RunRecord& r = worker.record;
+/// Fills `r.twin` (STATISTICS.md "Twin"): the run itself when no fault acts in its
+/// configuration; the no-fault stratum's run in stratified mode (read back with the
+/// records); otherwise simulated when the run needs it.
+void attach_twin(const CampaignContext& context, const SampledRun& sampled, RunRecord& r, TwinScratch& scratch) {
     TwinOutcome& twin = r.twin;
     twin = {};
     if (!has_active_fault(context.campaign, r)) {
@@ -61,32 +60,150 @@ void attach_twin(const CampaignContext& context, Worker& worker) {
         twin.source = TwinSource::no_fault_stratum;
         return;
     }
-    worker.twin_spec = worker.sampled.spec;
-    worker.twin_spec.faults.clear();
-    const double bound_m = stop_distance_lower_bound_m(prepare_plant(worker.twin_spec));
+    scratch.spec = sampled.spec;
+    scratch.spec.configuration = context.campaign.configurations[static_cast<std::size_t>(r.configuration)];
+    scratch.spec.faults.clear();
+    const double bound_m = stop_distance_lower_bound_m(prepare_plant(scratch.spec));
     if (!needs_simulated_twin(context.campaign, r, bound_m)) return;
-    const RunOutcome outcome = simulate_run(worker.twin_spec, context.design, context.settings, worker.workspace);
+    const RunOutcome outcome = simulate_run(scratch.spec, context.design, context.settings, scratch.workspace);
     twin = {TwinSource::simulated, outcome.landing.status, outcome.landing.stop_distance_m,
             outcome.landing.integrator.accepted_steps};
 }
 
-/// Simulates (stratum, run) in configuration c into `record`.
-void simulate_into(const CampaignContext& context, Worker& worker, int stratum, long run, int configuration,
-                   TickObserver* observer) {
-    worker.sampled.spec.configuration = context.campaign.configurations[static_cast<std::size_t>(configuration)];
-    const RunOutcome outcome =
-        simulate_run(worker.sampled.spec, context.design, context.settings, worker.workspace, observer);
-    RunRecord& r = worker.record;
+/// The record of (stratum, run) in configuration c from its sampled inputs and its landing.
+void fill_record(const CampaignContext& context, const SampledRun& sampled, int stratum, long run, int configuration,
+                 const RunOutcome& outcome, RunRecord& r, TwinScratch& scratch) {
     r.run = run;
     r.stratum = stratum;
     r.configuration = configuration;
-    r.weight = worker.sampled.weight;
-    r.inputs = worker.sampled.inputs;
-    r.faults = worker.sampled.faults;
+    r.weight = sampled.weight;
+    r.inputs = sampled.inputs;
+    r.faults = sampled.faults;
     r.landing = outcome.landing;
     r.monitor_trip_time_s = outcome.monitor_trip_time_s;
-    attach_twin(context, worker);
+    attach_twin(context, sampled, r, scratch);
 }
+
+/// What the threads of one block share: the items to do, the checkpoint, the counts.
+struct BlockWork {
+    const CampaignContext& context;
+    Checkpoint& checkpoint;
+    const EngineOptions& options;
+    long first, last;                    ///< runs [first, last) of every stratum
+    std::atomic<long> next{0};           ///< the next item index in the block
+    std::atomic<long>& items_done;
+    std::atomic<long>& overruns;
+    long items_total;
+    /// True when item (stratum · runs + run) was finished by an earlier attempt (`record`
+    /// and `buffer`, of the item's records' length, are scratch).
+    std::function<bool(long item, RunRecord& record, std::span<double> buffer)> already_done;
+    std::function<double()> elapsed;
+};
+
+/// One thread's landings of a block, fed to its lanes (batch_landing.h): items are
+/// taken from the block in turn and each configuration of an item is one landing;
+/// an item's records go to the checkpoint together once all its landings are done.
+class WorkerQueue final : public LandingQueue {
+public:
+    WorkerQueue(BlockWork& work, int width)
+        : work_(work),
+          campaign_(work.context.campaign),
+          configurations_(static_cast<int>(campaign_.configurations.size())),
+          items_(static_cast<std::size_t>(width) + 1),
+          lanes_(static_cast<std::size_t>(width)) {
+        const std::size_t item_length = work.context.codec.length() * static_cast<std::size_t>(configurations_);
+        for (ItemSlot& item : items_) item.slots.resize(item_length);
+        if (work.already_done) resume_buffer_.resize(item_length);
+    }
+
+    bool next(int lane, QueuedLanding& landing) override {
+        if (current_ < 0 || next_configuration_ == configurations_) {
+            current_ = take_item();
+            next_configuration_ = 0;
+            if (current_ < 0) return false;
+        }
+        LaneSlot& slot = lanes_[static_cast<std::size_t>(lane)];
+        ItemSlot& item = items_[static_cast<std::size_t>(current_)];
+        slot.item = current_;
+        slot.configuration = next_configuration_++;
+        slot.run.start(item.sampled.spec, campaign_.configurations[static_cast<std::size_t>(slot.configuration)],
+                       work_.context.design.nominal.controller.period_s);
+        landing = {&slot.run.plant(), slot.run.hooks(), &slot.workspace, nullptr};
+        return true;
+    }
+
+    void finished(int lane, const LandingResult& result) override {
+        LaneSlot& slot = lanes_[static_cast<std::size_t>(lane)];
+        ItemSlot& item = items_[static_cast<std::size_t>(slot.item)];
+        const RunOutcome outcome{result, slot.run.monitor_trip_time_s()};
+        fill_record(work_.context, item.sampled, item.stratum, item.run, slot.configuration, outcome, record_, twins_);
+        if (is_overrun(campaign_, record_)) ++item.overruns;
+        const std::size_t length = work_.context.codec.length();
+        work_.context.codec.encode(
+            record_, std::span(item.slots).subspan(static_cast<std::size_t>(slot.configuration) * length, length));
+        if (--item.pending > 0) return;
+        work_.checkpoint.write(record_slot(campaign_, item.stratum, item.run, 0), item.slots);
+        work_.overruns += item.overruns;
+        const long done = ++work_.items_done;
+        if (work_.options.progress)
+            work_.options.progress({done, work_.items_total, work_.overruns.load(), work_.elapsed()});
+        item.in_use = false;
+    }
+
+private:
+    struct ItemSlot {
+        SampledRun sampled;
+        int stratum = 0;
+        long run = 0;
+        int pending = 0;      ///< configurations not finished yet
+        long overruns = 0;
+        bool in_use = false;
+        std::vector<double> slots;  ///< the item's records, configuration by configuration
+    };
+    struct LaneSlot {
+        RunLanding run;
+        LandingWorkspace workspace;
+        int item = -1;
+        int configuration = 0;
+    };
+
+    /// Samples the block's next item not done yet into a free slot; −1 when none is left
+    /// (or the campaign is interrupted).
+    int take_item() {
+        const long runs_in_block = work_.last - work_.first;
+        const long block_items = static_cast<long>(work_.context.strata.size()) * runs_in_block;
+        for (;;) {
+            if (work_.options.interrupt && work_.options.interrupt->load()) return -1;
+            const long i = work_.next.fetch_add(1);
+            if (i >= block_items) return -1;
+            const auto stratum = static_cast<int>(i / runs_in_block);
+            const long run = work_.first + i % runs_in_block;
+            if (work_.already_done && work_.already_done(stratum * campaign_.runs + run, record_, resume_buffer_))
+                continue;
+            std::size_t free = 0;
+            while (items_[free].in_use) ++free;  // a free slot exists: width lanes hold at most width − 1 others
+            ItemSlot& item = items_[free];
+            work_.context.sampler.sample(work_.context.strata[static_cast<std::size_t>(stratum)], run, item.sampled);
+            item.stratum = stratum;
+            item.run = run;
+            item.pending = configurations_;
+            item.overruns = 0;
+            item.in_use = true;
+            return static_cast<int>(free);
+        }
+    }
+
+    BlockWork& work_;
+    const Campaign& campaign_;
+    int configurations_;
+    std::vector<ItemSlot> items_;
+    std::vector<LaneSlot> lanes_;
+    int current_ = -1;
+    int next_configuration_ = 0;
+    RunRecord record_;
+    TwinScratch twins_;
+    std::vector<double> resume_buffer_;
+};
 
 }  // namespace
 
@@ -148,40 +265,23 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     std::exception_ptr failure;
     std::mutex failure_mutex;
     result.runs_done = begin;
+    const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
     for (long first = begin; first < end; first += block) {
         const long last = std::min(first + block, end);
-        const long block_items = strata_count * (last - first);
-        std::atomic<long> next{0};
+        BlockWork work{context, checkpoint, options, first, last, {}, items_done, overruns, items_total, {}, elapsed};
+        if (!written.empty())
+            work.already_done = [&](long item, RunRecord& record, std::span<double> buffer) {
+                return finished(item, record, buffer, nullptr);
+            };
 #pragma omp parallel num_threads(options.threads)
         {
-            Worker worker;
-            worker.slots.resize(length * static_cast<std::size_t>(configurations));
-            for (;;) {
-                if (options.interrupt && options.interrupt->load()) break;
-                const long i = next.fetch_add(1);
-                if (i >= block_items) break;
-                const auto stratum = static_cast<int>(i / (last - first));
-                const long run = first + i % (last - first);
-                const long item = stratum * campaign.runs + run;
-                if (!written.empty() && finished(item, worker.record, worker.slots, nullptr)) continue;
-                try {
-                    context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, worker.sampled);
-                    long item_overruns = 0;
-                    for (int c = 0; c < configurations; ++c) {
-                        simulate_into(context, worker, stratum, run, c, nullptr);
-                        item_overruns += is_overrun(campaign, worker.record) ? 1 : 0;
-                        context.codec.encode(worker.record,
-                                             std::span(worker.slots).subspan(static_cast<std::size_t>(c) * length, length));
-                    }
-                    checkpoint.write(record_slot(campaign, stratum, run, 0), worker.slots);
-                    overruns += item_overruns;
-                    const long done = ++items_done;
-                    if (options.progress) options.progress({done, items_total, overruns.load(), elapsed()});
-                } catch (...) {
-                    const std::lock_guard lock(failure_mutex);
-                    if (!failure) failure = std::current_exception();
-                    break;
-                }
+            try {
+                WorkerQueue queue(work, width);
+                run_landings(width, context.design, context.settings, queue);
+            } catch (...) {
+                const std::lock_guard lock(failure_mutex);
+                if (!failure) failure = std::current_exception();
+                work.next = std::numeric_limits<long>::max() / 2;  // the other threads take no new item
             }
         }
         if (failure) std::rethrow_exception(failure);
@@ -208,11 +308,15 @@ Parameters run_plant(const Campaign& campaign, int stratum, long run) {
 
 RunRecord replay_run(const Campaign& campaign, int stratum, long run, int configuration, TickObserver* observer) {
     const CampaignContext context(campaign);
-    Worker worker;
-    context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, worker.sampled);
-    simulate_into(context, worker, stratum, run, configuration, observer);
-    if (worker.record.twin.source != TwinSource::no_fault_stratum) return worker.record;
-    RunRecord record = worker.record;
+    SampledRun sampled;
+    context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, sampled);
+    sampled.spec.configuration = campaign.configurations[static_cast<std::size_t>(configuration)];
+    TwinScratch scratch;
+    const RunOutcome outcome =
+        simulate_run(sampled.spec, context.design, context.settings, scratch.workspace, observer);
+    RunRecord record;
+    fill_record(context, sampled, stratum, run, configuration, outcome, record, scratch);
+    if (record.twin.source != TwinSource::no_fault_stratum) return record;
     const RunRecord twin = replay_run(campaign, 0, run, configuration);
     record.twin = {TwinSource::no_fault_stratum, twin.landing.status, twin.landing.stop_distance_m, 0};
     return record;

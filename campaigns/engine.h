@@ -27,6 +27,9 @@ struct EngineProgress {
 
 struct EngineOptions {
     int threads = 1;
+    /// Landings integrated at once per thread in SIMD lanes (batch_landing.h); 0: the widest
+    /// this CPU runs. The records are the same bits at every width.
+    int lane_width = 0;
     /// Set (by a signal handler) to stop: runs in flight finish, nothing new starts.
     const std::atomic<bool>* interrupt = nullptr;
     /// Called after each finished item, from any worker thread (must be thread-safe).

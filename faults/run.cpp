@@ -1,6 +1,5 @@
 #include "run.h"
 
-#include "fault_injector.h"
 #include "runway_conditions.h"
 
 namespace isbs {
@@ -15,13 +14,19 @@ Parameters prepare_plant(const RunSpec& spec) {
     return plant;
 }
 
+void RunLanding::start(const RunSpec& spec, Configuration configuration, double period_s) {
+    injector_.reset();
+    plant_ = prepare_plant(spec);
+    injector_.emplace(plant_, configuration, spec.faults, period_s);
+}
+
 RunOutcome simulate_run(const RunSpec& spec, const ControllerDesign& design, const IntegratorSettings& settings,
                         LandingWorkspace& workspace, TickObserver* observer) {
-    const Parameters plant = prepare_plant(spec);
-    FaultInjector injector(plant, spec.configuration, spec.faults, design.nominal.controller.period_s);
+    RunLanding run;
+    run.start(spec, spec.configuration, design.nominal.controller.period_s);
     RunOutcome outcome;
-    outcome.landing = simulate_landing(plant, design, settings, workspace, observer, &injector);
-    outcome.monitor_trip_time_s = injector.monitor_trip_time_s();
+    outcome.landing = simulate_landing(run.plant(), design, settings, workspace, observer, run.hooks());
+    outcome.monitor_trip_time_s = run.monitor_trip_time_s();
     return outcome;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "configurations.h"
+#include "fault_injector.h"
 #include "fault_spec.h"
 #include "landing.h"
 
@@ -28,6 +29,25 @@ struct RunOutcome {
 /// The true plant of a run: the runway condition's coefficients and the latent
 /// faults (pump wear, precharge loss) applied to `spec.plant`.
 Parameters prepare_plant(const RunSpec& spec);
+
+/// One run's true plant and fault injector in reusable storage (simulate_run's, or a
+/// lane's of a batch, batch_landing.h): setting up a run allocates nothing.
+class RunLanding {
+public:
+    RunLanding() = default;
+    RunLanding(const RunLanding&) = delete;  // the injector refers to plant_
+    RunLanding& operator=(const RunLanding&) = delete;
+
+    /// Sets up `spec` in `configuration`; `spec.faults` must outlive the landing.
+    void start(const RunSpec& spec, Configuration configuration, double period_s);
+    const Parameters& plant() const { return plant_; }
+    LandingHooks* hooks() { return &*injector_; }
+    std::optional<double> monitor_trip_time_s() const { return injector_->monitor_trip_time_s(); }
+
+private:
+    Parameters plant_{};
+    std::optional<FaultInjector> injector_;
+};
 
 /// Simulates the run; `design` holds the controller's nominal model.
 RunOutcome simulate_run(const RunSpec& spec, const ControllerDesign& design, const IntegratorSettings& settings,
