@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "atomic_file.h"
+#include "batch_landing.h"
 #include "campaign_file.h"
 #include "campaign_outputs.h"
 #include "command_options.h"
@@ -39,6 +40,7 @@ struct RunOptions {
     std::string shard;
     bool sharded = false;     ///< --shard given (even as '')
     int threads = 0;
+    int lanes = widest_lane_width();
     bool resume = false;
 };
 
@@ -94,6 +96,7 @@ int run_run(const RunOptions& options) {
     ProgressReporter progress(items_total);
     EngineOptions engine;
     engine.threads = threads;
+    engine.lane_width = options.lanes;
     engine.interrupt = &g_interrupted;
     engine.progress = [&](const EngineProgress& p) { progress.update(p); };
     if (shard) {
@@ -153,6 +156,7 @@ Command add_run(CLI::App& app) {
     app.add_option("file", options->file, "campaign file (TOML; see campaigns/README.md)")->required();
     app.add_option("--out", options->out, "output folder (default: out/<campaign name>/)");
     add_threads_option(app, options->threads);
+    add_lanes_option(app, options->lanes);
     app.add_flag("--resume", options->resume, "continue an interrupted campaign from its checkpoint");
     app.add_option("--shard", options->shard,
                    "run only shard K of N (K = 1 … N: runs floor((K-1) runs/N) … floor(K runs/N) - 1); "

@@ -22,6 +22,7 @@ add_executable(isbs_tests
   test_faults.cpp
   test_hydraulics.cpp
   test_integrator.cpp
+  test_lanes.cpp
   test_intervals.cpp
   test_parameters.cpp
   test_quantiles.cpp
@@ -80,3 +81,8 @@ foreach(campaign attribution attribution-importance)
   add_test(NAME fault-trees-${campaign}
            COMMAND bash -c "$<TARGET_FILE:isbs> run ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${campaign}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${campaign} --threads 2 > /dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_trees_match_summary.py ${CMAKE_CURRENT_BINARY_DIR}/${campaign} ${ISBS_MEF_SCHEMA}")
 endforeach()
+
+# The lane kernels define only their own functions and contain no fused multiply-add.
+add_test(NAME lane-kernels-are-self-contained
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_lane_kernels.sh
+                 2 $<TARGET_OBJECTS:isbs_lanes_w2> 4 $<TARGET_OBJECTS:isbs_lanes_w4> 8 $<TARGET_OBJECTS:isbs_lanes_w8>)

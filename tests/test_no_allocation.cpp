@@ -10,6 +10,7 @@
 #include <new>
 
 #include "fault_spec.h"
+#include "lane_test_support.h"
 #include "landing.h"
 #include "run.h"
 #include "scenario.h"
@@ -91,6 +92,29 @@ TEST_CASE("a whole run with faults and a backup source allocates nothing once se
     CHECK(allocations.load() - before == 0);
     CHECK(second.landing.stop_distance_m == first.landing.stop_distance_m);
     CHECK(second.monitor_trip_time_s.has_value());  // the monitor tripped: the central line was used
+}
+
+TEST_CASE("batched landings allocate nothing per landing once set up, at every lane width", "[performance][allocation]") {
+    const std::vector<RunSpec> runs = test::varied_runs(12);
+    const ControllerDesign design = design_controller(runs.front().plant);
+    const IntegratorSettings settings = integrator_settings(runs.front().plant);
+    for (const int width : available_lane_widths()) {
+        INFO("lane width " << width);
+        test::RunQueue queue(runs, design.nominal.controller.period_s);
+        run_landings(width, design, settings, queue);  // the lanes' workspaces grow here
+        const auto allocations_for = [&](std::size_t laps) {
+            queue.rewind();
+            queue.laps = laps;
+            const long before = allocations.load();
+            run_landings(width, design, settings, queue);
+            return allocations.load() - before;
+        };
+        // 12 and 36 landings: what run_landings allocates is its set-up (the lanes' kernel), none per landing.
+        const long twelve = allocations_for(1);
+        const long thirty_six = allocations_for(3);
+        CHECK(thirty_six == twelve);
+        CHECK(twelve <= 1);
+    }
 }
 
 TEST_CASE("the allocation counter sees allocations", "[performance][allocation]") {
