@@ -173,7 +173,7 @@ TEST_CASE("a campaign's outputs are the same bytes at every lane width and threa
     }
 }
 
-TEST_CASE("--lanes accepts only the widths this CPU runs", "[lanes][errors]") {
+TEST_CASE("the lane width option accepts only the widths this CPU runs", "[lanes][errors]") {
     const std::string dir = test::make_temp_dir();
     for (const char* bad : {"3", "16", "0", "x", "-2"}) {
         INFO("--lanes " << bad);
