@@ -44,7 +44,7 @@ inline T expm1_tail(const T& r) {
 
 }  // namespace detail
 
-/// e^x: error < 1 ulp (measured) for normal results; overflows to ∞ past 709.78,
+/// e^x: error < 0.95 ulp (measured) for normal results; overflows to ∞ past 709.78,
 /// underflows gradually to 0 below −708.4; NaN → NaN.
 ///
 /// Method: k = round(x / ln 2), r = x − k ln 2 (Cody–Waite, |r| ≤ 0.347),
@@ -61,19 +61,24 @@ inline T exp(const T& x) {
     return (mantissa * power_of_two(k_half)) * power_of_two(k - k_half);
 }
 
-/// e^x − 1, accurate near 0 too: error < 1 ulp (measured) for |x| ≤ 0.35 (the series), < 2 ulp beyond
-/// (e^x − 1, where the subtraction cancels at most one bit).
+/// e^x − 1, accurate near 0 too: error < 2 ulp (measured: 1.26 for |x| ≤ 0.35, 1.74 beyond); expm1(±0) = ±0, −1 below −40,
+/// ∞ past 709.78.
+///
+/// Method: with exp's reduction x = k ln 2 + r, e^x − 1 = 2^k q + (2^k − 1) where q =
+/// e^r − 1 = r + tail(r) has no cancellation and 2^k − 1 is exact for the k that matter.
 template <class T>
 inline T expm1(const T& x) {
-    // Lanes compute only the forms some lane needs; each lane gets the one its |x| selects.
-    const auto small = lanes::abs(x) <= 0.35;
-    T result = lanes::splat<T>(0.0);
-    if (!lanes::all(small)) result = exp(x) - 1.0;
-    if (lanes::any(small)) result = small ? x + detail::expm1_tail(x) : result;
-    return result;
+    using namespace detail;
+    const T clamped = lanes::clamp(x, -50.0, 710.0);  // NaN stays NaN
+    const T k = (clamped * kLog2e + kShift) - kShift;
+    const T r = (clamped - k * kLn2Hi) - k * kLn2Lo;
+    const T q = r + expm1_tail(r);
+    const T scale = power_of_two(k);  // k ≤ 1024: 2^1024 reads as ∞, the overflow
+    const T result = scale * q + (scale - 1.0);
+    return lanes::abs(x) < 0x1p-54 ? x : result;
 }
 
-/// Natural logarithm: error < 1 ulp (measured) for x > 0; log(0) = −∞, log(∞) = ∞,
+/// Natural logarithm: error < 1 ulp (measured, tests/test_elementary_exp.cpp) for x > 0; log(0) = −∞, log(∞) = ∞,
 /// negative and NaN → NaN.
 ///
 /// Method (fdlibm's): x = 2^e (1 + f) with 1 + f in [√½, √2), s = f / (2 + f),
@@ -109,7 +114,7 @@ inline T log(const T& x) {
     return x > 0.0 && x < kInf ? result : special;
 }
 
-/// Hyperbolic tangent: error < 2 ulp (measured); tanh(±0) = ±0, exactly ±1 for
+/// Hyperbolic tangent: error < 2.5 ulp (measured: 2.21); tanh(±0) = ±0, exactly ±1 for
 /// |x| ≥ 19.1, NaN → NaN. tanh |x| = e/(e + 2) with e = expm1(2|x|).
 template <class T>
 inline T tanh(const T& x) {
@@ -118,8 +123,8 @@ inline T tanh(const T& x) {
     return lanes::copysign(e / (e + 2.0), x);
 }
 
-/// x^y = e^(y log x) for x > 0: error below (1 + |y log x|) ulp (the exponent's rounding
-/// is amplified by its size), so a few ulp where it is used (|y log x| ≤ 30).
+/// x^y = e^(y log x) for x > 0: error below 2 (1 + |y log x|) ulp (the rounding of
+/// y log x is amplified by its size), so a few ulp where the gas law uses it (|y log x| ≤ 7).
 template <class T, class Y>
 inline T pow_positive(const T& x, const Y& y) {
     return exp(log(x) * y);

@@ -16,6 +16,7 @@ add_executable(isbs_tests
   test_controller.cpp
   test_distributions.cpp
   test_elementary.cpp
+  test_elementary_exp.cpp
   test_energy_balance.cpp
   test_fault_specs.cpp
   test_fixed_inverse.cpp

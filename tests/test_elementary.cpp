@@ -14,10 +14,14 @@
 #include <random>
 
 #include "elementary.h"
+#include "ulp_support.h"
 
 namespace {
 
 namespace el = isbs::elementary;
+using isbs::test::same_bits;
+using isbs::test::step;
+using isbs::test::WorstCase;
 
 constexpr double kMaxUlp = 2.0;  // what the tyre model requires
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -26,39 +30,10 @@ constexpr double kMinSubnormal = std::numeric_limits<double>::denorm_min();
 constexpr double kMinNormal = std::numeric_limits<double>::min();
 constexpr double kMaxFinite = std::numeric_limits<double>::max();
 
-/// |got − ref| in units of the double ulp at ref (2^-1074 below the normal range).
-double ulp_error(double got, long double ref) {
-    const int exponent = std::max(std::ilogb(ref), std::numeric_limits<double>::min_exponent - 1);
-    return static_cast<double>(std::fabs(static_cast<long double>(got) - ref) / std::ldexp(1.0L, exponent - 52));
-}
-
-/// Largest ulp error of f against ref over a set of arguments, and where it occurs.
-struct WorstCase {
-    double ulp = 0.0;
-    double at = 0.0;
-    template <class F, class Ref>
-    void update(F f, Ref ref, double x) {
-        const double e = ulp_error(f(x), ref(static_cast<long double>(x)));
-        if (!(e <= ulp)) {  // also records a NaN error
-            ulp = e;
-            at = x;
-        }
-    }
-};
-
 double atan_of(double x) { return el::atan(x); }
 long double atanl_of(long double x) { return std::atan(x); }
 double sin_of(double x) { return el::sin(x); }
 long double sinl_of(long double x) { return std::sin(x); }
-
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-
-/// The double `steps` representable values away from x.
-double step(double x, int steps) {
-    for (; steps > 0; --steps) x = std::nextafter(x, kInf);
-    for (; steps < 0; ++steps) x = std::nextafter(x, -kInf);
-    return x;
-}
 
 }  // namespace
 
