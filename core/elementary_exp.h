@@ -118,7 +118,10 @@ inline T log(const T& x) {
 /// |x| ≥ 19.1, NaN → NaN. tanh |x| = e/(e + 2) with e = expm1(2|x|).
 template <class T>
 inline T tanh(const T& x) {
-    const T a = lanes::min(lanes::abs(x), 40.0);  // beyond 19.1 the result rounds to 1; NaN stays NaN
+    const T a = lanes::min(lanes::abs(x), 40.0);  // NaN stays NaN
+    // From 19.1 on, e ≥ 2^54 and e/(e + 2) rounds to 1: the lanes skip the evaluation
+    // when all are there (the wheel-direction factor, almost always), with the same bits.
+    if (lanes::all(a >= 20.0)) return lanes::copysign(lanes::splat<T>(1.0), x);
     const T e = expm1(2.0 * a);
     return lanes::copysign(e / (e + 2.0), x);
 }

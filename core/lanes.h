@@ -96,15 +96,18 @@ inline void set_lane(T& v, int i, double x) {
     }
 }
 
-/// True if any lane of m is true.
+/// True if any lane of m is true (one sign-bit extraction per width).
 template <class M>
 inline bool any(const M& m) {
     if constexpr (std::is_same_v<M, bool>) {
         return m;
+    } else if constexpr (sizeof(M) == 16) {
+        return _mm_movemask_pd(reinterpret_cast<__m128d>(m)) != 0;
+    } else if constexpr (sizeof(M) == 32) {
+        return _mm256_movemask_pd(reinterpret_cast<__m256d>(m)) != 0;
     } else {
-        bool found = false;
-        for (int i = 0; i < static_cast<int>(sizeof(M) / 8); ++i) found = found || m[i] != 0;
-        return found;
+        const __m512i bits = reinterpret_cast<__m512i>(m);
+        return _mm512_test_epi64_mask(bits, bits) != 0;
     }
 }
 

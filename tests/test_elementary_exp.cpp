@@ -125,6 +125,12 @@ TEST_CASE("elementary::tanh is within 2.5 ulp, odd, and exactly ±1 in saturatio
     INFO("|x| <= 0.175: worst " << small.ulp << " at " << small.at << "; |x| <= 20: " << mid.ulp << " at " << mid.at);
     CHECK(small.ulp <= 2.5);
     CHECK(mid.ulp <= 2.5);
+    // The formula itself gives exactly 1 from 19.1 on (the shortcut from 20 must not change a bit).
+    for (double x = 19.1; x < 21.0; x = std::nextafter(x + 1e-4, kInf)) {
+        const double e = el::expm1(2.0 * x);
+        REQUIRE(e / (e + 2.0) == 1.0);
+        REQUIRE(el::tanh(x) == 1.0);
+    }
     for (const double x : {19.1, 25.0, 1e6, kInf}) {
         CHECK(el::tanh(x) == 1.0);
         CHECK(el::tanh(-x) == -1.0);
