@@ -1,12 +1,16 @@
 // Landings per second per core on paper-sim, for the default integrator and the
 // alternatives it was chosen over, with each variant's stop-distance error against
-// the tight-tolerance reference. Run: build/bench/isbs_bench_landing
+// the tight-tolerance reference, and the default at every SIMD lane width.
+// Run: build/bench/isbs_bench_landing
 
 #include <benchmark/benchmark.h>
 
+#include <atomic>
 #include <cmath>
 
+#include "batch_landing.h"
 #include "landing.h"
+#include "repeated_landings.h"
 #include "plant.h"
 #include "scenario.h"
 
@@ -59,6 +63,28 @@ void BM_ROS3P_rtol1e2(benchmark::State& state) { run_landings(state, variant(kRo
 void BM_ROS3P_rtol1e4(benchmark::State& state) { run_landings(state, variant(kRos3p, 1e-4, 1)); }
 void BM_Reference_ROS3P_rtol1e9(benchmark::State& state) { run_landings(state, reference_integrator_settings()); }
 
+/// The default settings, W landings at a time in SIMD lanes (W = 1: one at a time, the
+/// same loop): the same bits, landings/s per core.
+void BM_Batched(benchmark::State& state) {
+    const Parameters& p = paper_sim();
+    const ControllerDesign design = design_controller(p);
+    const IntegratorSettings settings = integrator_settings(p);
+    const int width = static_cast<int>(state.range(0));
+    if (!lane_width_available(width)) {
+        state.SkipWithError("this CPU does not run this lane width");
+        return;
+    }
+    constexpr long kLandingsPerIteration = 64;
+    for (auto _ : state) {
+        std::atomic<long> remaining{kLandingsPerIteration};
+        RepeatedLandings queue(p, remaining);
+        run_landings(width, design, settings, queue);
+        benchmark::DoNotOptimize(queue.last);
+    }
+    state.counters["landings_per_s"] = benchmark::Counter(
+        static_cast<double>(state.iterations() * kLandingsPerIteration), benchmark::Counter::kIsRate);
+}
+
 /// One right-hand-side evaluation at a mid-braking state.
 void BM_Derivatives(benchmark::State& state) {
     const Parameters& p = paper_sim();
@@ -82,5 +108,6 @@ BENCHMARK(BM_ROS2_W_rtol1e3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ROS3P_rtol1e2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ROS3P_rtol1e4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Reference_ROS3P_rtol1e9)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_Batched)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Derivatives);
 BENCHMARK_MAIN();

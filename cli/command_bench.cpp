@@ -13,6 +13,7 @@
 #include "batch_landing.h"
 #include "command_options.h"
 #include "commands.h"
+#include "repeated_landings.h"
 #include "scenario_options.h"
 
 namespace isbs::cli {
@@ -25,24 +26,6 @@ struct BenchOptions {
     int lanes = widest_lane_width();
     bool compare = false;
     bool json = false;
-};
-
-/// `runs` landings of one scenario, shared by the threads' batches.
-class RepeatedLandings : public LandingQueue {
-public:
-    RepeatedLandings(const Parameters& plant, std::atomic<long>& remaining) : plant_(plant), remaining_(remaining) {}
-    bool next(int lane, QueuedLanding& landing) override {
-        if (remaining_.fetch_sub(1) <= 0) return false;
-        landing = {&plant_, nullptr, &workspaces_[static_cast<std::size_t>(lane)], nullptr};
-        return true;
-    }
-    void finished(int, const LandingResult& result) override { steps += result.integrator.accepted_steps; }
-    long steps = 0;
-
-private:
-    const Parameters& plant_;
-    std::atomic<long>& remaining_;
-    std::array<LandingWorkspace, 8> workspaces_;
 };
 
 struct Timing {
@@ -62,7 +45,7 @@ Timing time_landings(const BenchOptions& options, const Parameters& p, int lanes
     {
         RepeatedLandings queue(p, remaining);
         run_landings(lanes, design, settings, queue);
-        steps += queue.steps;
+        steps += queue.accepted_steps;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const auto runs = static_cast<double>(options.runs);

@@ -102,10 +102,14 @@ inline T log(const T& x) {
     const T f = one_plus_f - 1.0;  // exact
     const T s = f / (2.0 + f);
     const T z = s * s;
-    // R(z) = 2z/3 + 2z²/5 + … + 2z^10/21 (|s| ≤ 0.1716: the next term is below 2^-60 of log).
-    T sum = lanes::splat<T>(2.0 / 21.0);
-    for (int n = 19; n >= 3; n -= 2) sum = 2.0 / n + z * sum;
-    const T R = z * sum;
+    // R(z) = z (2/3 + 2z/5 + … + 2z^8/19) (|s| ≤ 0.1716: the next term is below 2^-60 of
+    // log), by Estrin's scheme.
+    constexpr double a[9] = {2.0 / 3, 2.0 / 5, 2.0 / 7, 2.0 / 9, 2.0 / 11, 2.0 / 13, 2.0 / 15, 2.0 / 17, 2.0 / 19};
+    const T z2 = z * z;
+    const T z4 = z2 * z2;
+    const T low = (a[0] + a[1] * z) + z2 * (a[2] + a[3] * z);
+    const T high = (a[4] + a[5] * z) + z2 * (a[6] + a[7] * z);
+    const T R = z * ((low + z4 * high) + (z4 * z4) * a[8]);
     const T half_f_squared = 0.5 * f * f;
     const T result = e * kLn2Hi - ((half_f_squared - (s * (half_f_squared + R) + e * kLn2Lo)) - f);
 
