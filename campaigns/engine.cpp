@@ -40,39 +40,36 @@ struct CampaignContext {
           sampler(c) {}
 };
 
-/// Storage for the twins a thread simulates.
-struct TwinScratch {
-    LandingWorkspace workspace;
-    RunSpec spec;
-};
-
-/// Fills `r.twin` (STATISTICS.md "Twin"): the run itself when no fault acts in its
-/// configuration; the no-fault stratum's run in stratified mode (read back with the
-/// records); otherwise simulated when the run needs it.
-void attach_twin(const CampaignContext& context, const SampledRun& sampled, RunRecord& r, TwinScratch& scratch) {
+/// Sets `r.twin` (STATISTICS.md "Twin") where no simulation is needed: the run itself
+/// when no fault acts in its configuration, the no-fault stratum's run in stratified
+/// mode (read back with the records), or nothing when the run does not need one. True
+/// when the twin must be simulated: `twin_spec` is then its run (the faults removed).
+bool twin_without_simulation(const CampaignContext& context, const SampledRun& sampled, RunRecord& r,
+                             RunSpec& twin_spec) {
     TwinOutcome& twin = r.twin;
     twin = {};
     if (!has_active_fault(context.campaign, r)) {
         twin = {TwinSource::self, r.landing.status, r.landing.stop_distance_m, 0};
-        return;
+        return false;
     }
     if (context.campaign.mode == CampaignMode::stratified) {
         twin.source = TwinSource::no_fault_stratum;
-        return;
+        return false;
     }
-    scratch.spec = sampled.spec;
-    scratch.spec.configuration = context.campaign.configurations[static_cast<std::size_t>(r.configuration)];
-    scratch.spec.faults.clear();
-    const double bound_m = stop_distance_lower_bound_m(prepare_plant(scratch.spec));
-    if (!needs_simulated_twin(context.campaign, r, bound_m)) return;
-    const RunOutcome outcome = simulate_run(scratch.spec, context.design, context.settings, scratch.workspace);
-    twin = {TwinSource::simulated, outcome.landing.status, outcome.landing.stop_distance_m,
-            outcome.landing.integrator.accepted_steps};
+    twin_spec = sampled.spec;
+    twin_spec.configuration = context.campaign.configurations[static_cast<std::size_t>(r.configuration)];
+    twin_spec.faults.clear();
+    return needs_simulated_twin(context.campaign, r, stop_distance_lower_bound_m(prepare_plant(twin_spec)));
 }
 
-/// The record of (stratum, run) in configuration c from its sampled inputs and its landing.
-void fill_record(const CampaignContext& context, const SampledRun& sampled, int stratum, long run, int configuration,
-                 const RunOutcome& outcome, RunRecord& r, TwinScratch& scratch) {
+void set_simulated_twin(RunRecord& r, const LandingResult& twin) {
+    r.twin = {TwinSource::simulated, twin.status, twin.stop_distance_m, twin.integrator.accepted_steps};
+}
+
+/// The record of (stratum, run) in configuration c from its sampled inputs and its
+/// landing, its twin not yet set.
+void fill_record(const SampledRun& sampled, int stratum, long run, int configuration, const RunOutcome& outcome,
+                 RunRecord& r) {
     r.run = run;
     r.stratum = stratum;
     r.configuration = configuration;
@@ -81,7 +78,6 @@ void fill_record(const CampaignContext& context, const SampledRun& sampled, int 
     r.faults = sampled.faults;
     r.landing = outcome.landing;
     r.monitor_trip_time_s = outcome.monitor_trip_time_s;
-    attach_twin(context, sampled, r, scratch);
 }
 
 /// What the threads of one block share: the items to do, the checkpoint, the counts.
@@ -101,8 +97,9 @@ struct BlockWork {
 };
 
 /// One thread's landings of a block, fed to its lanes (batch_landing.h): items are
-/// taken from the block in turn and each configuration of an item is one landing;
-/// an item's records go to the checkpoint together once all its landings are done.
+/// taken from the block in turn and each configuration of an item is one landing, and
+/// a run that needs a simulated twin queues the twin as one more landing, ahead of new
+/// items; an item's records go to the checkpoint together once all are done.
 class WorkerQueue final : public LandingQueue {
 public:
     WorkerQueue(BlockWork& work, int width)
@@ -112,22 +109,38 @@ public:
           items_(static_cast<std::size_t>(width) + 1),
           lanes_(static_cast<std::size_t>(width)) {
         const std::size_t item_length = work.context.codec.length() * static_cast<std::size_t>(configurations_);
-        for (ItemSlot& item : items_) item.slots.resize(item_length);
+        for (ItemSlot& item : items_) {
+            item.slots.resize(item_length);
+            item.records.resize(static_cast<std::size_t>(configurations_));
+        }
+        twins_waiting_.reserve(items_.size() * static_cast<std::size_t>(configurations_));
         if (work.already_done) resume_buffer_.resize(item_length);
     }
 
     bool next(int lane, QueuedLanding& landing) override {
-        if (current_ < 0 || next_configuration_ == configurations_) {
-            current_ = take_item();
-            next_configuration_ = 0;
-            if (current_ < 0) return false;
-        }
         LaneSlot& slot = lanes_[static_cast<std::size_t>(lane)];
-        ItemSlot& item = items_[static_cast<std::size_t>(current_)];
-        slot.item = current_;
-        slot.configuration = next_configuration_++;
-        slot.run.start(item.sampled.spec, campaign_.configurations[static_cast<std::size_t>(slot.configuration)],
-                       work_.context.design.nominal.controller.period_s);
+        const double period_s = work_.context.design.nominal.controller.period_s;
+        if (!twins_waiting_.empty()) {
+            const auto [item, configuration] = twins_waiting_.back();
+            twins_waiting_.pop_back();
+            slot.item = item;
+            slot.configuration = configuration;
+            slot.twin = true;
+            RunRecord& record = items_[static_cast<std::size_t>(item)].records[static_cast<std::size_t>(configuration)];
+            twin_without_simulation(work_.context, items_[static_cast<std::size_t>(item)].sampled, record, slot.twin_spec);
+            slot.run.start(slot.twin_spec, slot.twin_spec.configuration, period_s);
+        } else {
+            if (current_ < 0 || next_configuration_ == configurations_) {
+                current_ = take_item();
+                next_configuration_ = 0;
+                if (current_ < 0) return false;
+            }
+            slot.item = current_;
+            slot.configuration = next_configuration_++;
+            slot.twin = false;
+            slot.run.start(items_[static_cast<std::size_t>(current_)].sampled.spec,
+                           campaign_.configurations[static_cast<std::size_t>(slot.configuration)], period_s);
+        }
         landing = {&slot.run.plant(), slot.run.hooks(), &slot.workspace, nullptr};
         return true;
     }
@@ -135,19 +148,18 @@ public:
     void finished(int lane, const LandingResult& result) override {
         LaneSlot& slot = lanes_[static_cast<std::size_t>(lane)];
         ItemSlot& item = items_[static_cast<std::size_t>(slot.item)];
-        const RunOutcome outcome{result, slot.run.monitor_trip_time_s()};
-        fill_record(work_.context, item.sampled, item.stratum, item.run, slot.configuration, outcome, record_, twins_);
-        if (is_overrun(campaign_, record_)) ++item.overruns;
-        const std::size_t length = work_.context.codec.length();
-        work_.context.codec.encode(
-            record_, std::span(item.slots).subspan(static_cast<std::size_t>(slot.configuration) * length, length));
-        if (--item.pending > 0) return;
-        work_.checkpoint.write(record_slot(campaign_, item.stratum, item.run, 0), item.slots);
-        work_.overruns += item.overruns;
-        const long done = ++work_.items_done;
-        if (work_.options.progress)
-            work_.options.progress({done, work_.items_total, work_.overruns.load(), work_.elapsed()});
-        item.in_use = false;
+        RunRecord& record = item.records[static_cast<std::size_t>(slot.configuration)];
+        if (slot.twin) {
+            set_simulated_twin(record, result);
+        } else {
+            fill_record(item.sampled, item.stratum, item.run, slot.configuration,
+                        RunOutcome{result, slot.run.monitor_trip_time_s()}, record);
+            if (twin_without_simulation(work_.context, item.sampled, record, slot.twin_spec)) {
+                twins_waiting_.emplace_back(slot.item, slot.configuration);
+                return;
+            }
+        }
+        finish_record(item, slot.configuration);
     }
 
 private:
@@ -158,14 +170,33 @@ private:
         int pending = 0;      ///< configurations not finished yet
         long overruns = 0;
         bool in_use = false;
-        std::vector<double> slots;  ///< the item's records, configuration by configuration
+        std::vector<RunRecord> records;  ///< per configuration, until encoded
+        std::vector<double> slots;       ///< the item's encoded records, configuration by configuration
     };
     struct LaneSlot {
         RunLanding run;
         LandingWorkspace workspace;
+        RunSpec twin_spec;   ///< the run a twin landing integrates
         int item = -1;
         int configuration = 0;
+        bool twin = false;   ///< the landing is the twin of (item, configuration)
     };
+
+    /// Encodes the finished record of configuration c; writes the item once all are.
+    void finish_record(ItemSlot& item, int configuration) {
+        const RunRecord& record = item.records[static_cast<std::size_t>(configuration)];
+        if (is_overrun(campaign_, record)) ++item.overruns;
+        const std::size_t length = work_.context.codec.length();
+        work_.context.codec.encode(
+            record, std::span(item.slots).subspan(static_cast<std::size_t>(configuration) * length, length));
+        if (--item.pending > 0) return;
+        work_.checkpoint.write(record_slot(campaign_, item.stratum, item.run, 0), item.slots);
+        work_.overruns += item.overruns;
+        const long done = ++work_.items_done;
+        if (work_.options.progress)
+            work_.options.progress({done, work_.items_total, work_.overruns.load(), work_.elapsed()});
+        item.in_use = false;
+    }
 
     /// Samples the block's next item not done yet into a free slot; −1 when none is left
     /// (or the campaign is interrupted).
@@ -200,8 +231,8 @@ private:
     std::vector<LaneSlot> lanes_;
     int current_ = -1;
     int next_configuration_ = 0;
-    RunRecord record_;
-    TwinScratch twins_;
+    RunRecord record_;  ///< scratch for reading back finished items
+    std::vector<std::pair<int, int>> twins_waiting_;  ///< (item, configuration) whose twin is to run
     std::vector<double> resume_buffer_;
 };
 
@@ -311,11 +342,13 @@ RunRecord replay_run(const Campaign& campaign, int stratum, long run, int config
     SampledRun sampled;
     context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, sampled);
     sampled.spec.configuration = campaign.configurations[static_cast<std::size_t>(configuration)];
-    TwinScratch scratch;
-    const RunOutcome outcome =
-        simulate_run(sampled.spec, context.design, context.settings, scratch.workspace, observer);
+    LandingWorkspace workspace;
+    const RunOutcome outcome = simulate_run(sampled.spec, context.design, context.settings, workspace, observer);
     RunRecord record;
-    fill_record(context, sampled, stratum, run, configuration, outcome, record, scratch);
+    fill_record(sampled, stratum, run, configuration, outcome, record);
+    RunSpec twin_spec;
+    if (twin_without_simulation(context, sampled, record, twin_spec))
+        set_simulated_twin(record, simulate_run(twin_spec, context.design, context.settings, workspace).landing);
     if (record.twin.source != TwinSource::no_fault_stratum) return record;
     const RunRecord twin = replay_run(campaign, 0, run, configuration);
     record.twin = {TwinSource::no_fault_stratum, twin.landing.status, twin.landing.stop_distance_m, 0};

@@ -15,6 +15,14 @@ namespace isbs {
 template <class T, std::size_t N>
 using SquareOf = std::array<std::array<T, N>, N>;
 
+/// Exchanges lane `lane` of x and y.
+template <class T>
+inline void swap_lane(T& x, T& y, int lane) {
+    const double held = lanes::lane(x, lane);
+    lanes::set_lane(x, lane, lanes::lane(y, lane));
+    lanes::set_lane(y, lane, held);
+}
+
 /// A⁻¹ for an N×N matrix A (rows). A singular A gives non-finite entries (a division by
 /// a zero pivot), which the integrator's step control rejects like any failed step.
 template <class T, std::size_t N>
@@ -33,15 +41,15 @@ SquareOf<T, N> fixed_inverse(SquareOf<T, N> a) {
             largest = larger ? magnitude : largest;
             pivot = lanes::select<T>(larger, static_cast<double>(row), pivot);
         }
-        if (lanes::any(pivot != static_cast<double>(column))) {
-            for (std::size_t row = column + 1; row < N; ++row) {
-                const auto swap = pivot == static_cast<double>(row);
+        // Swap rows in the lanes that pivot (rarely any): lane by lane, element by element.
+        const auto swaps = pivot != static_cast<double>(column);
+        if (lanes::any(swaps)) {
+            for (int lane = 0; lane < lanes::kWidth<T>; ++lane) {
+                const auto row = static_cast<std::size_t>(lanes::lane(pivot, lane));
+                if (row == column) continue;
                 for (std::size_t k = 0; k < N; ++k) {
-                    const T a_top = a[column][k], inverse_top = inverse[column][k];
-                    a[column][k] = swap ? a[row][k] : a_top;
-                    a[row][k] = swap ? a_top : a[row][k];
-                    inverse[column][k] = swap ? inverse[row][k] : inverse_top;
-                    inverse[row][k] = swap ? inverse_top : inverse[row][k];
+                    swap_lane(a[column][k], a[row][k], lane);
+                    swap_lane(inverse[column][k], inverse[row][k], lane);
                 }
             }
         }
@@ -53,6 +61,7 @@ SquareOf<T, N> fixed_inverse(SquareOf<T, N> a) {
             if (row == column) continue;
             const T factor = a[row][column];
             const auto eliminate = factor != 0.0;
+            if (!lanes::any(eliminate)) continue;  // a structural zero in every lane
             for (std::size_t k = column + 1; k < N; ++k)
                 a[row][k] = eliminate ? a[row][k] - factor * a[column][k] : a[row][k];
             for (std::size_t k = 0; k < N; ++k)

@@ -64,7 +64,7 @@ if(ISBS_WITH_MPI)
   add_test(NAME mpi-equals-single-process
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equals_single.sh $<TARGET_FILE:isbs>
                    ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/determinism.toml
-                   ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/estimators.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/interruptible.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
 endif()
 
 # fault_trees.xml validates against SCRAM's Open-PSA schema and its top events equal the
