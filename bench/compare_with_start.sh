@@ -32,14 +32,14 @@ if [ ! -x "$old" ]; then
   cmake --build "$old_dir/build" --target isbs -j2 > /dev/null
 fi
 
-seconds() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
+seconds() { local t0 t1; t0=$(date +%s.%N); "$@" > /dev/null 2>&1 || true; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
 
 printf '%-14s %10s %10s %8s %s\n' campaign "start [s]" "now [s]" ratio "same bytes at --lanes 1"
 for name in "${campaigns[@]}"; do
   file=$here/campaigns/$name.toml
   t_old=$(seconds "$old" run "$file" --out "$work/old-$name" --threads $threads)
   t_new=$(seconds "$new" run "$file" --out "$work/new-$name" --threads $threads)
-  "$new" run "$file" --out "$work/one-$name" --threads $threads --lanes 1 > /dev/null
+  "$new" run "$file" --out "$work/one-$name" --threads $threads --lanes 1 > /dev/null 2>&1 || true
   same=no
   if cmp -s "$work/new-$name/runs.csv" "$work/one-$name/runs.csv" &&
      diff <(sed '/"provenance"/,/}/d' "$work/new-$name/summary.json") \
