@@ -31,6 +31,9 @@ SquareOf<T, N> fixed_inverse(SquareOf<T, N> a) {
     for (std::size_t row = 0; row < N; ++row)
         for (std::size_t column = 0; column < N; ++column)
             inverse[row][column] = lanes::splat<T>(row == column ? 1.0 : 0.0);
+    // Until a lane exchanges rows, row r of the inverse is zero right of max(r, column):
+    // the updates skip that part (the same values, fewer operations).
+    bool exchanged = false;
     for (std::size_t column = 0; column < N; ++column) {
         // Per lane, the first row with the largest |entry| in this column, from the diagonal down.
         T largest = lanes::abs(a[column][column]);
@@ -44,6 +47,7 @@ SquareOf<T, N> fixed_inverse(SquareOf<T, N> a) {
         // Swap rows in the lanes that pivot (rarely any): lane by lane, element by element.
         const auto swaps = pivot != static_cast<double>(column);
         if (lanes::any(swaps)) {
+            exchanged = true;
             for (int lane = 0; lane < lanes::kWidth<T>; ++lane) {
                 const auto row = static_cast<std::size_t>(lanes::lane(pivot, lane));
                 if (row == column) continue;
@@ -56,7 +60,8 @@ SquareOf<T, N> fixed_inverse(SquareOf<T, N> a) {
         // Columns left of `column` are already those of the identity and are not read again.
         const T scale = 1.0 / a[column][column];
         for (std::size_t k = column + 1; k < N; ++k) a[column][k] = a[column][k] * scale;
-        for (std::size_t k = 0; k < N; ++k) inverse[column][k] = inverse[column][k] * scale;
+        const std::size_t filled = exchanged ? N : column + 1;  // columns of the inverse that may be nonzero
+        for (std::size_t k = 0; k < filled; ++k) inverse[column][k] = inverse[column][k] * scale;
         for (std::size_t row = 0; row < N; ++row) {
             if (row == column) continue;
             const T factor = a[row][column];
@@ -64,7 +69,7 @@ SquareOf<T, N> fixed_inverse(SquareOf<T, N> a) {
             if (!lanes::any(eliminate)) continue;  // a structural zero in every lane
             for (std::size_t k = column + 1; k < N; ++k)
                 a[row][k] = eliminate ? a[row][k] - factor * a[column][k] : a[row][k];
-            for (std::size_t k = 0; k < N; ++k)
+            for (std::size_t k = 0; k < filled; ++k)
                 inverse[row][k] = eliminate ? inverse[row][k] - factor * inverse[column][k] : inverse[row][k];
         }
     }

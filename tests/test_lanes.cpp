@@ -57,8 +57,15 @@ void check_same(const LandingResult& a, const LandingResult& b) {
 }  // namespace
 
 TEST_CASE("every lane width gives each landing the bits of the landing alone", "[lanes]") {
-    // 37 runs: not a multiple of any width, so lanes refill and idle at different ticks.
-    const std::vector<RunSpec> runs = test::varied_runs(37);
+    // paper-sim as MODEL.md §9 checks it (so the accuracy tests of the one-landing path
+    // hold at every width) and paper-bench's plant (drum hold, fixed load), then 37 varied
+    // runs: not a multiple of any width, so lanes refill and idle at different ticks.
+    std::vector<RunSpec> runs = test::varied_runs(37);
+    for (const char* scenario : {"paper-bench", "paper-sim"}) {
+        RunSpec spec;
+        spec.plant = load_scenario(scenario).parameters;
+        runs.insert(runs.begin(), spec);
+    }
     const Parameters& nominal = runs.front().plant;
     const ControllerDesign design = design_controller(nominal);
     const IntegratorSettings settings = integrator_settings(nominal);
