@@ -180,8 +180,8 @@ void plant_jacobian(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsO
     const T slip_dv = on_floor ? 1.0 / slip_denominator : omega * R / (v * v);
     const T slip_domega = -R / slip_denominator;
     const T slip = slip_ratio(p, v, omega);
-    const T mu = magic_formula(p.runway, slip);
-    const T mu_slope = magic_formula_slope(p.runway, slip);
+    T mu_slope;
+    const T mu = magic_formula(p.runway, slip, mu_slope);
     const T friction_dv = mu_slope * slip_dv * load + mu * load_slope;
     const T friction_domega = mu_slope * slip_domega * load;
     const T direction = elementary::tanh(omega / p.brake.omega_eps_radps);

@@ -18,15 +18,16 @@ inline T magic_formula(const TyreRunwayOf<R>& c, const T& slip) {
     return c.D * elementary::sin(c.C * elementary::atan(bs - c.E * (bs - elementary::atan(bs))));
 }
 
-/// dμ/ds = D C cos(C atan φ) φ'(s) / (1 + φ²), φ = B s − E (B s − atan(B s)),
-/// φ' = B − E (B − B / (1 + (B s)²)); cos θ as sin(θ + π/2).
+/// μ(s) as magic_formula, and `slope` = dμ/ds = D C cos(C atan φ) φ'(s) / (1 + φ²),
+/// φ = B s − E (B s − atan(B s)), φ' = B − E (B − B / (1 + (B s)²)); cos θ as sin(θ + π/2).
 template <class R, class T>
-inline T magic_formula_slope(const TyreRunwayOf<R>& c, const T& slip) {
+inline T magic_formula(const TyreRunwayOf<R>& c, const T& slip, T& slope) {
     const T bs = c.B * slip;
     const T phi = bs - c.E * (bs - elementary::atan(bs));
+    const T angle = c.C * elementary::atan(phi);
     const T dphi = c.B - c.E * (c.B - c.B / (1.0 + bs * bs));
-    const T cosine = elementary::sin(c.C * elementary::atan(phi) + 0x1.921fb54442d18p+0);
-    return c.D * c.C * cosine * dphi / (1.0 + phi * phi);
+    slope = c.D * c.C * elementary::sin(angle + 0x1.921fb54442d18p+0) * dphi / (1.0 + phi * phi);
+    return c.D * elementary::sin(angle);
 }
 
 /// Aerodynamic dynamic pressure q = ½ ρ v² [Pa].
