@@ -67,7 +67,7 @@ int run_run(const RunOptions& options) {
         std::signal(SIGINT, SIG_IGN);
         std::signal(SIGTERM, SIG_IGN);
         prepare_output_folder(out + "/.ranks");  // rank 0 may be creating `out` at the same moment
-        run_campaign_mpi(campaign, nullptr, out + "/.ranks", threads, nullptr);
+        run_campaign_mpi(campaign, nullptr, out + "/.ranks", threads, options.lanes, nullptr);
         return 0;
     }
 #endif
@@ -116,9 +116,9 @@ int run_run(const RunOptions& options) {
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
 #ifdef ISBS_WITH_MPI
-    const EngineResult result = distributed ? run_campaign_mpi(campaign, &checkpoint, out + "/.ranks", threads,
-                                                               &g_interrupted)
-                                            : run_campaign(campaign, checkpoint, engine);
+    const EngineResult result =
+        distributed ? run_campaign_mpi(campaign, &checkpoint, out + "/.ranks", threads, options.lanes, &g_interrupted)
+                    : run_campaign(campaign, checkpoint, engine);
     if (distributed) std::filesystem::remove_all(out + "/.ranks");
 #else
     const EngineResult result = run_campaign(campaign, checkpoint, engine);

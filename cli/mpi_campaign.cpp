@@ -49,20 +49,20 @@ bool block_finished(const Campaign& campaign, const Checkpoint& checkpoint, cons
     return true;
 }
 
-void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int threads);
+void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int threads, int lane_width);
 
 /// A worker: runs blocks until told to stop; a failure goes to rank 0 as a message
 /// (rank 0 then stops the campaign and reports it), never left for rank 0 to wait on.
-void work(const Campaign& campaign, const std::string& scratch_dir, int threads) {
+void work(const Campaign& campaign, const std::string& scratch_dir, int threads, int lane_width) {
     try {
-        work_blocks(campaign, scratch_dir, threads);
+        work_blocks(campaign, scratch_dir, threads, lane_width);
     } catch (const std::exception& error) {
         const std::string message = "rank " + std::to_string(mpi_rank()) + ": " + error.what();
         MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kTagFailure, MPI_COMM_WORLD);
     }
 }
 
-void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int threads) {
+void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int threads, int lane_width) {
     const Layout layout = layout_of(campaign);
     const std::size_t slots = static_cast<std::size_t>(layout.strata) * static_cast<std::size_t>(campaign.runs) *
                               layout.configurations;
@@ -76,6 +76,7 @@ void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int t
         Checkpoint local(path, campaign.file_hash, layout.length, slots, false);
         EngineOptions options;
         options.threads = threads;
+        options.lane_width = lane_width;
         options.run_begin = range[0];
         options.run_end = range[1];
         run_campaign(campaign, local, options);
@@ -186,9 +187,9 @@ int mpi_size() {
 }
 
 EngineResult run_campaign_mpi(const Campaign& campaign, Checkpoint* checkpoint, const std::string& scratch_dir,
-                              int threads, const std::atomic<bool>* interrupt) {
+                              int threads, int lane_width, const std::atomic<bool>* interrupt) {
     if (mpi_rank() != 0) {
-        work(campaign, scratch_dir, threads);
+        work(campaign, scratch_dir, threads, lane_width);
         return {};
     }
     return coordinate(campaign, *checkpoint, interrupt);

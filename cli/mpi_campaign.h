@@ -38,6 +38,6 @@ int mpi_size();  ///< 1 without MPI
 /// `checkpoint`; on the other ranks: works until told to stop (their result is
 /// meaningless). `interrupt` is rank 0's Ctrl-C flag.
 EngineResult run_campaign_mpi(const Campaign& campaign, Checkpoint* checkpoint, const std::string& scratch_dir,
-                              int threads, const std::atomic<bool>* interrupt);
+                              int threads, int lane_width, const std::atomic<bool>* interrupt);
 
 }  // namespace isbs::cli

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `mpirun -np 2` and `-np 3` give the same outputs as one process (outside
-# provenance), and an interrupted MPI campaign resumes to the same bytes.
+# provenance), at any lane width, and an interrupted MPI campaign resumes to the same bytes.
 # Usage: tests/mpi_equals_single.sh ISBS_EXECUTABLE CAMPAIGN_FILE LONG_CAMPAIGN_FILE WORK_DIR
 # (the long campaign is the one interrupted: it must outlast the first block)
 set -euo pipefail
@@ -10,7 +10,8 @@ mpi=(mpirun --allow-run-as-root --oversubscribe)
 strip() { sed '/"provenance"/,/},/d' "$1"; }
 "$isbs" run "$campaign" --out single >/dev/null 2>&1
 for np in 2 3; do
-  "${mpi[@]}" -np $np "$isbs" run "$campaign" --out np$np --threads 1 >np$np.log 2>&1 ||
+  lanes=(); [ $np = 3 ] && lanes=(--lanes 2)  # the ranks' lane width: the same bytes at any
+  "${mpi[@]}" -np $np "$isbs" run "$campaign" --out np$np --threads 1 "${lanes[@]}" >np$np.log 2>&1 ||
     { echo "mpirun -np $np failed:"; grep -v '^runs ' np$np.log; exit 1; }
   cmp single/runs.csv np$np/runs.csv
   cmp single/junit.xml np$np/junit.xml
