@@ -44,6 +44,17 @@ struct RunOptions {
     bool resume = false;
 };
 
+/// Removes the ranks' scratch folder. A worker rank may be removing its own file in it
+/// at the same moment (or, interrupted, still writing one), so a failed attempt is
+/// retried; it never fails the campaign.
+void remove_rank_scratch(const std::string& folder) {
+    for (int attempt = 0; attempt < 5; ++attempt) {
+        std::error_code error;
+        std::filesystem::remove_all(folder, error);
+        if (!error) return;
+    }
+}
+
 int run_run(const RunOptions& options) {
     const Campaign campaign = load_campaign(options.file);
     std::optional<ShardManifest> shard;
@@ -119,7 +130,7 @@ int run_run(const RunOptions& options) {
     const EngineResult result =
         distributed ? run_campaign_mpi(campaign, &checkpoint, out + "/.ranks", threads, options.lanes, &g_interrupted)
                     : run_campaign(campaign, checkpoint, engine);
-    if (distributed) std::filesystem::remove_all(out + "/.ranks");
+    if (distributed) remove_rank_scratch(out + "/.ranks");
 #else
     const EngineResult result = run_campaign(campaign, checkpoint, engine);
 #endif
