@@ -31,6 +31,14 @@ inline T power_of_two(const T& k) {
     return lanes::from_bits<T>(biased << 52);
 }
 
+/// x = k ln 2 + r with k = round(x / ln 2) and |r| ≤ 0.347 (Cody–Waite, k·kLn2Hi exact),
+/// for |x| ≤ 1025 ln 2.
+template <class T>
+inline void reduce_by_ln2(const T& x, T& k, T& r) {
+    k = (x * kLog2e + kShift) - kShift;
+    r = (x - k * kLn2Hi) - k * kLn2Lo;
+}
+
 /// e^r − 1 − r for |r| ≤ 0.35: r² (1/2! + r/3! + … + r^11/13!).
 template <class T>
 inline T expm1_tail(const T& r) {
@@ -53,9 +61,8 @@ inline T expm1_tail(const T& r) {
 template <class T>
 inline T exp(const T& x) {
     using namespace detail;
-    const T clamped = lanes::clamp(x, -746.0, 710.0);  // NaN stays NaN
-    const T k = (clamped * kLog2e + kShift) - kShift;
-    const T r = (clamped - k * kLn2Hi) - k * kLn2Lo;
+    T k, r;
+    reduce_by_ln2(lanes::clamp(x, -746.0, 710.0), k, r);  // NaN stays NaN
     const T mantissa = 1.0 + (r + expm1_tail(r));
     const T k_half = (k * 0.5 + kShift) - kShift;
     return (mantissa * power_of_two(k_half)) * power_of_two(k - k_half);
@@ -69,9 +76,8 @@ inline T exp(const T& x) {
 template <class T>
 inline T expm1(const T& x) {
     using namespace detail;
-    const T clamped = lanes::clamp(x, -50.0, 710.0);  // NaN stays NaN
-    const T k = (clamped * kLog2e + kShift) - kShift;
-    const T r = (clamped - k * kLn2Hi) - k * kLn2Lo;
+    T k, r;
+    reduce_by_ln2(lanes::clamp(x, -50.0, 710.0), k, r);  // NaN stays NaN
     const T q = r + expm1_tail(r);
     const T scale = power_of_two(k);  // k ≤ 1024: 2^1024 reads as ∞, the overflow
     const T result = scale * q + (scale - 1.0);

@@ -74,10 +74,16 @@ inline T orifice_sqrt_slope(const T& dp_pa, const E& eps_pa) {
     return (a + eps_pa) / (2.0 * a * lanes::sqrt(a));
 }
 
+/// Servo main-stage spool demand k_fb (p_cmd − p_b) / p_fbref, before the ±1 stops.
+template <class R, class T>
+inline T spool_demand(const ServoOf<R>& servo, const T& command_pa, const T& brake_pa) {
+    return servo.feedback_gain * (command_pa - brake_pa) / servo.feedback_reference_pa;
+}
+
 /// Servo main-stage spool target clamp(k_fb (p_cmd − p_b) / p_fbref, −1, 1).
 template <class R, class T>
 inline T spool_target(const ServoOf<R>& servo, const T& command_pa, const T& brake_pa) {
-    return lanes::clamp(servo.feedback_gain * (command_pa - brake_pa) / servo.feedback_reference_pa, -1.0, 1.0);
+    return lanes::clamp(spool_demand(servo, command_pa, brake_pa), -1.0, 1.0);
 }
 
 /// The pressure drop across the open servo land: p_s − p_b from supply for x_v ≥ 0, p_b to tank for x_v < 0.

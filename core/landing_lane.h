@@ -39,7 +39,6 @@ public:
     /// A held input switched at this tick: the integrator's Jacobian is stale.
     bool inputs_switched() const { return inputs_switched_; }
     double period_s() const { return period_s_; }
-    const Parameters& plant() const { return plant_; }
 
     /// The landing's result once it has ended, with the integrator's stats.
     LandingResult finish(const IntegratorStats& integrator);

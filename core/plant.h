@@ -95,9 +95,14 @@ void set_lane(Struct<T>& lanes, int lane, const Struct<double>& one) {
                     sizeof(double));
 }
 
-/// dy/dt at (p, y, u); fills `out` with the intermediate quantities.
+/// dy/dt at (p, y, u); fills `out` with the intermediate quantities and, when
+/// `jacobian` is given, ∂(dy/dt)/∂y in closed form from the same quantities,
+/// J[row][column] = ∂ rate_row / ∂ y_column. At the laws' kinks (clamps, max(0, ·),
+/// the spool's sign) J takes the one-sided slope the rate uses there; tests check it
+/// against finite differences. The rates are the same bits with or without J.
 template <class T>
-StateOf<T> plant_rates(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsOf<T>& u, PlantOutputsOf<T>& out) {
+StateOf<T> plant_rates(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsOf<T>& u, PlantOutputsOf<T>& out,
+                       MatrixOf<T>* jacobian = nullptr) {
     const T& v = y[kGroundSpeed];
     const T& omega = y[kWheelSpeed];
     const T& p_s = y[kSupplyPressure];
@@ -105,20 +110,24 @@ StateOf<T> plant_rates(const PlantOf<T>& p, const StateOf<T>& y, const PlantInpu
     const T& x_v = y[kSpoolPosition];
     const T& eps = y[kSwashFraction];
     const T& R = p.wheel.radius_m;
+    const T zero = lanes::splat<T>(0.0);
+    const bool slopes = jacobian != nullptr;
 
     // Aircraft and tyre (§2).
     const T q = dynamic_pressure_pa(p.env, v);
     out.drag_force_n = q * p.aircraft.drag_coefficient * p.aircraft.wing_area_m2;
     out.vertical_load_n = vertical_load_n(p, v);
     out.slip = slip_ratio(p, v, omega);
-    out.friction_force_n = magic_formula(p.runway, out.slip) * out.vertical_load_n;
+    T mu_slope = zero;
+    const T mu = slopes ? magic_formula(p.runway, out.slip, mu_slope) : magic_formula(p.runway, out.slip);
+    out.friction_force_n = mu * out.vertical_load_n;
     const T wheel_direction = elementary::tanh(omega / p.brake.omega_eps_radps);
-    out.rolling_moment_nm =
-        (p.aircraft.rolling_f0 + p.aircraft.rolling_f1_spm * v) * out.vertical_load_n * R * wheel_direction;
+    const T rolling_coefficient = p.aircraft.rolling_f0 + p.aircraft.rolling_f1_spm * v;
+    out.rolling_moment_nm = rolling_coefficient * out.vertical_load_n * R * wheel_direction;
 
     // Brake (§3).
-    out.brake_torque_nm =
-        p.brake.torque_gain_nmpa * lanes::max(0.0, p_b - p.brake.return_pressure_pa) * wheel_direction;
+    const T brake_pressure = lanes::max(0.0, p_b - p.brake.return_pressure_pa);
+    out.brake_torque_nm = p.brake.torque_gain_nmpa * brake_pressure * wheel_direction;
 
     // Pump, relief, backup sources, leakage, servo-valve (§4–5).
     const auto intact = u.pump_drive_intact != 0.0;
@@ -129,15 +138,24 @@ StateOf<T> plant_rates(const PlantOf<T>& p, const StateOf<T>& y, const PlantInpu
     // Backup sources are evaluated only when some lane has one on (each lane selects its own).
     const auto motor_on = u.motor_on != 0.0;
     const auto central_on = u.central_connected != 0.0;
-    T motor = lanes::splat<T>(0.0), central = motor;
-    if (lanes::any(motor_on)) motor = motor_flow_m3ps(u.motor, p.pump, p.motors.pressure_floor_pa, p_s);
-    if (lanes::any(central_on)) central = central_flow_m3ps(u.central, p.servo.orifice_eps_pa, p_s);
+    T motor = zero, central = zero, motor_dps = zero, central_dps = zero;
+    if (lanes::any(motor_on))
+        motor = motor_flow_m3ps(u.motor, p.pump, p.motors.pressure_floor_pa, p_s, slopes ? &motor_dps : nullptr);
+    if (lanes::any(central_on))
+        central = central_flow_m3ps(u.central, p.servo.orifice_eps_pa, p_s, slopes ? &central_dps : nullptr);
     out.backup_flow_m3ps = (0.0 + lanes::select<T>(motor_on, motor, 0.0)) + lanes::select<T>(central_on, central, 0.0);
     out.pilot_leak_m3ps =
         lanes::select<T>(servo_supplied, u.pilot_leak_factor * p.servo.pilot_leak_m3pspa * p_s, 0.0);
     out.servo_flow_m3ps = lanes::select<T>(servo_supplied, servo_flow_m3ps(p.servo, x_v, p_s, p_b), 0.0);
     out.brake_leak_m3ps = p.actuator.leak_m3pspa * p_b;
-    const T servo_from_supply = lanes::select<T>(x_v >= 0.0, out.servo_flow_m3ps, 0.0);
+    const auto from_supply = x_v >= 0.0;
+    const T servo_from_supply = lanes::select<T>(from_supply, out.servo_flow_m3ps, 0.0);
+    const T supply_inflow =
+        out.pump_flow_m3ps + out.backup_flow_m3ps - out.relief_flow_m3ps - out.pilot_leak_m3ps - servo_from_supply;
+    const T brake_inflow = out.servo_flow_m3ps - out.brake_leak_m3ps;
+    T supply_capacitance_slope = zero, brake_capacitance_slope = zero;
+    const T supply_capacitance = supply_capacitance_m3ppa(p, p_s, slopes ? &supply_capacitance_slope : nullptr);
+    const T brake_capacitance = brake_capacitance_m3ppa(p, p_b, slopes ? &brake_capacitance_slope : nullptr);
 
     StateOf<T> rates;
     rates[kDistance] = v;
@@ -145,56 +163,33 @@ StateOf<T> plant_rates(const PlantOf<T>& p, const StateOf<T>& y, const PlantInpu
     rates[kWheelSpeed] = (out.friction_force_n * R - out.brake_torque_nm - p.pump.gear_ratio * out.pump_shaft_torque_nm -
                           out.rolling_moment_nm) /
                          p.wheel.inertia_kgm2;
-    rates[kSupplyPressure] =
-        (out.pump_flow_m3ps + out.backup_flow_m3ps - out.relief_flow_m3ps - out.pilot_leak_m3ps - servo_from_supply) /
-        supply_capacitance_m3ppa(p, p_s);
-    rates[kBrakePressure] = (out.servo_flow_m3ps - out.brake_leak_m3ps) / brake_capacitance_m3ppa(p, p_b);
+    rates[kSupplyPressure] = supply_inflow / supply_capacitance;
+    rates[kBrakePressure] = brake_inflow / brake_capacitance;
     rates[kSpoolPosition] = (spool_target(p.servo, u.pressure_command_pa, p_b) - x_v) / p.servo.time_constant_s;
     rates[kSwashFraction] = (compensator_target(p.pump, p_s) - eps) / p.pump.swash_time_constant_s;
-    return rates;
-}
+    if (!slopes) return rates;
 
-/// ∂(dy/dt)/∂y at (p, y, u) in closed form, J[row][column] = ∂ rate_row / ∂ y_column. At
-/// the laws' kinks (clamps, max(0, ·), the spool's sign) it takes the one-sided slope
-/// the rate uses there; tests check it against finite differences.
-template <class T>
-void plant_jacobian(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsOf<T>& u, MatrixOf<T>& J) {
-    const T& v = y[kGroundSpeed];
-    const T& omega = y[kWheelSpeed];
-    const T& p_s = y[kSupplyPressure];
-    const T& p_b = y[kBrakePressure];
-    const T& x_v = y[kSpoolPosition];
-    const T& eps = y[kSwashFraction];
-    const T& R = p.wheel.radius_m;
-    const T zero = lanes::splat<T>(0.0);
-    for (auto& row : J) row.fill(zero);
-
-    // Tyre, aerodynamics and rolling resistance as functions of v and ω.
+    // The Jacobian. Tyre, aerodynamics and rolling resistance as functions of v and ω:
     const T dq_dv = p.env.air_density_kgpm3 * v;
     const T drag_slope = dq_dv * p.aircraft.drag_coefficient * p.aircraft.wing_area_m2;
-    const T load = vertical_load_n(p, v);
-    const auto load_varies = !(p.aircraft.fixed_load_n > 0.0) && load > 0.0;
-    const T load_slope = lanes::select<T>(load_varies, -(dq_dv * p.aircraft.lift_coefficient * p.aircraft.wing_area_m2), 0.0);
+    const auto load_varies = !(p.aircraft.fixed_load_n > 0.0) && out.vertical_load_n > 0.0;
+    const T load_slope =
+        lanes::select<T>(load_varies, -(dq_dv * p.aircraft.lift_coefficient * p.aircraft.wing_area_m2), 0.0);
     const auto on_floor = v < p.wheel.slip_speed_floor_mps;
     const T slip_denominator = lanes::max(v, p.wheel.slip_speed_floor_mps);
     const T slip_dv = on_floor ? 1.0 / slip_denominator : omega * R / (v * v);
     const T slip_domega = -R / slip_denominator;
-    const T slip = slip_ratio(p, v, omega);
-    T mu_slope;
-    const T mu = magic_formula(p.runway, slip, mu_slope);
-    const T friction_dv = mu_slope * slip_dv * load + mu * load_slope;
-    const T friction_domega = mu_slope * slip_domega * load;
-    const T direction = elementary::tanh(omega / p.brake.omega_eps_radps);
-    const T direction_slope = (1.0 - direction * direction) / p.brake.omega_eps_radps;
-    const T rolling_coefficient = p.aircraft.rolling_f0 + p.aircraft.rolling_f1_spm * v;
-    const T rolling_dv = (p.aircraft.rolling_f1_spm * load + rolling_coefficient * load_slope) * R * direction;
-    const T rolling_domega = rolling_coefficient * load * R * direction_slope;
-    const T brake_pressure = lanes::max(0.0, p_b - p.brake.return_pressure_pa);
-    const T brake_dpb = lanes::select<T>(p_b > p.brake.return_pressure_pa, p.brake.torque_gain_nmpa * direction, 0.0);
+    const T friction_dv = mu_slope * slip_dv * out.vertical_load_n + mu * load_slope;
+    const T friction_domega = mu_slope * slip_domega * out.vertical_load_n;
+    const T direction_slope = (1.0 - wheel_direction * wheel_direction) / p.brake.omega_eps_radps;
+    const T rolling_dv =
+        (p.aircraft.rolling_f1_spm * out.vertical_load_n + rolling_coefficient * load_slope) * R * wheel_direction;
+    const T rolling_domega = rolling_coefficient * out.vertical_load_n * R * direction_slope;
+    const T brake_dpb =
+        lanes::select<T>(p_b > p.brake.return_pressure_pa, p.brake.torque_gain_nmpa * wheel_direction, 0.0);
     const T brake_domega = p.brake.torque_gain_nmpa * brake_pressure * direction_slope;
 
     // Pump (ε, ω, p_s).
-    const auto intact = u.pump_drive_intact != 0.0;
     const T pump_gain = p.pump.eta_volumetric * p.pump.displacement_m3prev / kTwoPi;
     const T pump_flow_deps =
         lanes::select<T>(intact, pump_gain * (p.pump.gear_ratio * lanes::max(omega, 0.0)), 0.0);
@@ -203,40 +198,21 @@ void plant_jacobian(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsO
     const T pump_torque_deps = lanes::select<T>(intact, torque_gain * p_s, 0.0);
     const T pump_torque_dps = lanes::select<T>(intact, torque_gain * eps, 0.0);
 
-    // Supply node: inflow N_s = Q_p + Q_backup − Q_rel − Q_pilot − Q_servo,supply over C_s(p_s).
-    const auto servo_supplied = u.shutoff_open != 0.0 && u.servo_supply_blocked == 0.0;
-    const auto from_supply = x_v >= 0.0;
+    // Supply node N_s / C_s(p_s) and brake chamber N_b / C_b(p_b).
     const T relief_dps = lanes::select<T>(p_s > p.relief.crack_pressure_pa, p.relief.gain_m3pspa, 0.0) +
                          u.extra_supply_leak_m3pspa;
-    const auto motor_on = u.motor_on != 0.0;
-    const auto central_on = u.central_connected != 0.0;
-    T motor = zero, central = zero, motor_dps = zero, central_dps = zero;
-    if (lanes::any(motor_on)) motor = motor_flow_m3ps(u.motor, p.pump, p.motors.pressure_floor_pa, p_s, &motor_dps);
-    if (lanes::any(central_on)) central = central_flow_m3ps(u.central, p.servo.orifice_eps_pa, p_s, &central_dps);
-    const T backup = (0.0 + lanes::select<T>(motor_on, motor, 0.0)) + lanes::select<T>(central_on, central, 0.0);
     const T backup_dps = lanes::select<T>(motor_on, motor_dps, 0.0) + lanes::select<T>(central_on, central_dps, 0.0);
     const T pilot_dps = lanes::select<T>(servo_supplied, u.pilot_leak_factor * p.servo.pilot_leak_m3pspa, 0.0);
     const T drop = servo_pressure_drop_pa(x_v, p_s, p_b);
-    const T root = orifice_sqrt(drop, p.servo.orifice_eps_pa);
-    const T root_slope = orifice_sqrt_slope(drop, p.servo.orifice_eps_pa);
-    const T servo_flow = lanes::select<T>(servo_supplied, p.servo.flow_gain_m3pssqrtpa * x_v * root, 0.0);
-    const T servo_dxv = lanes::select<T>(servo_supplied, p.servo.flow_gain_m3pssqrtpa * root, 0.0);
-    const T servo_drop = lanes::select<T>(servo_supplied, p.servo.flow_gain_m3pssqrtpa * x_v * root_slope, 0.0);
+    const T servo_dxv =
+        lanes::select<T>(servo_supplied, p.servo.flow_gain_m3pssqrtpa * orifice_sqrt(drop, p.servo.orifice_eps_pa), 0.0);
+    const T servo_drop = lanes::select<T>(
+        servo_supplied, p.servo.flow_gain_m3pssqrtpa * x_v * orifice_sqrt_slope(drop, p.servo.orifice_eps_pa), 0.0);
     const T servo_dps = from_supply ? servo_drop : zero;
     const T servo_dpb = from_supply ? -servo_drop : servo_drop;
-    const T pump_flow = lanes::select<T>(intact, pump_flow_m3ps(p.pump, eps, omega), 0.0);
-    const T relief = relief_flow_m3ps(p.relief, p_s) + u.extra_supply_leak_m3pspa * p_s;
-    const T pilot = lanes::select<T>(servo_supplied, u.pilot_leak_factor * p.servo.pilot_leak_m3pspa * p_s, 0.0);
-    const T servo_from_supply = from_supply ? servo_flow : zero;
-    const T supply_inflow = pump_flow + backup - relief - pilot - servo_from_supply;
-    T supply_capacitance_slope;
-    const T supply_capacitance = supply_capacitance_m3ppa(p, p_s, &supply_capacitance_slope);
 
-    // Brake chamber: N_b = Q_servo − C_leak p_b over C_b(p_b).
-    const T brake_inflow = servo_flow - p.actuator.leak_m3pspa * p_b;
-    T brake_capacitance_slope;
-    const T brake_capacitance = brake_capacitance_m3ppa(p, p_b, &brake_capacitance_slope);
-
+    MatrixOf<T>& J = *jacobian;
+    for (auto& row : J) row.fill(zero);
     const T& M = p.aircraft.mass_kg;
     const T& inertia = p.wheel.inertia_kgm2;
     J[kDistance][kGroundSpeed] = lanes::splat<T>(1.0);
@@ -259,13 +235,21 @@ void plant_jacobian(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsO
         (servo_dpb - p.actuator.leak_m3pspa) / brake_capacitance -
         brake_inflow * brake_capacitance_slope / (brake_capacitance * brake_capacitance);
     J[kBrakePressure][kSpoolPosition] = servo_dxv / brake_capacitance;
-    const T spool_raw = p.servo.feedback_gain * (u.pressure_command_pa - p_b) / p.servo.feedback_reference_pa;
+    const T spool_raw = spool_demand(p.servo, u.pressure_command_pa, p_b);
     J[kSpoolPosition][kBrakePressure] = lanes::select<T>(
         spool_raw > -1.0 && spool_raw < 1.0,
         -p.servo.feedback_gain / (p.servo.feedback_reference_pa * p.servo.time_constant_s), 0.0);
     J[kSpoolPosition][kSpoolPosition] = -1.0 / p.servo.time_constant_s;
     J[kSwashFraction][kSupplyPressure] = compensator_slope(p.pump, p_s) / p.pump.swash_time_constant_s;
     J[kSwashFraction][kSwashFraction] = -1.0 / p.pump.swash_time_constant_s;
+    return rates;
+}
+
+/// ∂(dy/dt)/∂y at (p, y, u) in closed form (plant_rates with its Jacobian).
+template <class T>
+void plant_jacobian(const PlantOf<T>& p, const StateOf<T>& y, const PlantInputsOf<T>& u, MatrixOf<T>& J) {
+    PlantOutputsOf<T> unused;
+    plant_rates(p, y, u, unused, &J);
 }
 
 /// The landing's plant as the integrator sees it: y' = f(y) with the inputs held, and
