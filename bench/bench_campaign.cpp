@@ -8,6 +8,7 @@
 
 #include "campaign_file.h"
 #include "engine.h"
+#include "record_layout.h"
 
 using namespace isbs;
 
@@ -16,8 +17,7 @@ namespace {
 void BM_SmokeCampaign(benchmark::State& state) {
     const Campaign campaign = load_campaign(std::string(ISBS_SOURCE_DIR) + "/campaigns/smoke.toml");
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::size_t slots =
-        campaign_strata(campaign).size() * static_cast<std::size_t>(campaign.runs) * campaign.configurations.size();
+    const std::size_t slots = RecordLayout(campaign).slots();
     const auto path = std::filesystem::temp_directory_path() / "isbs-bench-checkpoint.bin";
     EngineOptions options;
     options.threads = static_cast<int>(state.range(0));

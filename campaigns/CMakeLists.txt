@@ -2,12 +2,14 @@
 # strata, the parallel engine and its checkpoint.
 find_package(OpenMP REQUIRED)
 add_library(isbs_campaigns
+  allocation.cpp
   campaign_file.cpp
   campaign_toml.cpp
   checkpoint.cpp
   distribution.cpp
   engine.cpp
   outcomes.cpp
+  record_layout.cpp
   record_reader.cpp
   run_record.cpp
   sampler.cpp

@@ -16,6 +16,20 @@ namespace isbs {
 
 enum class CampaignMode { monte_carlo, stratified, importance };
 
+enum class CriterionPer { landing, flight_hour };
+
+/// How many runs each stratum gets (stratified mode): `runs` each, or as few in total as
+/// reach a zero-event upper bound on the failure risk (allocation.h).
+enum class RunAllocation { equal, target };
+
+/// The bound a target allocation is sized for: the failure risk's upper bound if no
+/// attributable event occurs, in every configuration listed.
+struct AllocationTarget {
+    double upper = 0;                           ///< per `per`
+    CriterionPer per = CriterionPer::landing;
+    std::vector<Configuration> configurations;  ///< where it must be reached (default: all of the campaign's)
+};
+
 /// One uncertain input: a parameter key of the table, or `runway` (categorical).
 struct CampaignInput {
     std::string key;                 ///< parameter key, or "runway"
@@ -41,8 +55,6 @@ struct CampaignFault {
     Distribution mode;               ///< sensor faults: categorical over mode names (fixed mode: one name)
 };
 
-enum class CriterionPer { landing, flight_hour };
-
 struct Criterion {
     std::string name;
     std::string metric;
@@ -61,7 +73,13 @@ struct Campaign {
     std::string name;
     Scenario scenario;               ///< with [set] applied (the nominal model)
     std::vector<Configuration> configurations;
-    long runs = 0;                   ///< per configuration (per stratum when stratified)
+    /// Runs per configuration (the largest stratum's when stratified): the campaign's
+    /// progress unit, in which blocks, shards and stopping rules count (record_layout.h).
+    long runs = 0;
+    RunAllocation allocation = RunAllocation::equal;
+    std::optional<AllocationTarget> target;     ///< allocation = "target"
+    long min_runs = 1, max_runs = 100000000;    ///< per stratum, allocation = "target"
+    std::vector<long> stratum_runs;             ///< n_s, in campaign_strata order (set from the allocation)
     unsigned long long seed = 0;
     double runway_length_m = 0;
     double overrun_margin_m = 0;     ///< a run ends once it is this far past the runway end

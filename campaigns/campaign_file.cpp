@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "allocation.h"
 #include "campaign_toml.h"
 #include "fault_spec.h"
 #include "parameter_table.h"
@@ -55,7 +56,8 @@ void check_shape(const Context& context, const toml::table& root) {
     check_keys(context, *campaign->as_table(), "campaign",
                {"name", "scenario", "configurations", "runs", "seed", "runway_length_m", "overrun_margin_m", "mode",
                 "max_order", "bias", "importance_cap", "flight_hours", "major_factor", "confidence", "target_half_width",
-                "max_wall_time_s"});
+                "max_wall_time_s", "allocation", "target_upper", "target_per", "target_configurations", "min_runs",
+                "max_runs"});
     for (const char* table : {"set", "inputs"})
         if (const toml::node* node = root.get(table); node && !node->is_table())
             throw InputError(at(context, *node, table), "expected a table");
@@ -78,7 +80,19 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         c.name.find('\\') != std::string::npos)
         throw InputError(at(context, *t.get("name"), "campaign.name"),
                          "must be non-empty, not '.' or '..', and contain no '/' or '\\' (it names the output folder)");
-    c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
+    if (const toml::node* node = t.get("allocation")) {
+        const std::string allocation = text(context, *node, "campaign.allocation");
+        if (allocation == "target") c.allocation = RunAllocation::target;
+        else if (allocation != "equal")
+            throw InputError(at(context, *node, "campaign.allocation"),
+                             "unknown allocation '" + allocation + "' (allocations: equal, target)");
+    }
+    if (c.allocation == RunAllocation::equal)
+        c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
+    else if (const toml::node* node = t.get("runs"))
+        throw InputError(at(context, *node, "campaign.runs"),
+                         "not with allocation = \"target\": the allocation sets each stratum's runs (bound them "
+                         "with min_runs and max_runs)");
     c.seed = static_cast<unsigned long long>(
         integer(context, required(context, t, "campaign", "seed"), "campaign.seed", 0, 9007199254740991LL));
     const auto positive = [&](const char* key, double& slot, double min, double max) {
@@ -150,6 +164,68 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
                 throw InputError(where, error.message());
             }
         }
+    }
+}
+
+/// The keys of allocation = "target" (stratified mode only), after the mode and configurations.
+void read_allocation(const Context& context, const toml::table& t, Campaign& c) {
+    const bool target = c.allocation == RunAllocation::target;
+    for (const char* key : {"allocation", "target_upper", "target_per", "target_configurations", "min_runs", "max_runs"}) {
+        const toml::node* node = t.get(key);
+        if (!node) continue;
+        const std::string full = std::string("campaign.") + key;
+        if (c.mode != CampaignMode::stratified) throw InputError(at(context, *node, full), "only for mode = \"stratified\"");
+        if (!target && std::string_view(key) != "allocation")
+            throw InputError(at(context, *node, full), "only for allocation = \"target\"");
+    }
+    if (!target) return;
+    AllocationTarget goal;
+    const toml::node& upper = required(context, t, "campaign", "target_upper");
+    goal.upper = number(context, upper, "campaign.target_upper");
+    if (!(goal.upper > 0 && goal.upper < 1))
+        throw InputError(at(context, upper, "campaign.target_upper"), "a probability bound must lie in (0, 1)");
+    if (const toml::node* node = t.get("target_per")) {
+        const std::string per = text(context, *node, "campaign.target_per");
+        if (per == "flight-hour") goal.per = CriterionPer::flight_hour;
+        else if (per != "landing")
+            throw InputError(at(context, *node, "campaign.target_per"),
+                             "unknown '" + per + "' (target_per: landing, flight-hour)");
+    }
+    goal.configurations = c.configurations;
+    if (const toml::node* node = t.get("target_configurations")) {
+        const toml::array* ids = node->as_array();
+        if (!ids || ids->empty())
+            throw InputError(at(context, *node, "campaign.target_configurations"),
+                             "expected a non-empty array of configuration ids among campaign.configurations");
+        goal.configurations.clear();
+        for (const toml::node& id : *ids) {
+            const InputLocation where = at(context, id, "campaign.target_configurations");
+            try {
+                const Configuration kind = require_configuration(text(context, id, "campaign.target_configurations"), "");
+                if (std::find(c.configurations.begin(), c.configurations.end(), kind) == c.configurations.end())
+                    throw InputError(where, "not among campaign.configurations");
+                if (std::find(goal.configurations.begin(), goal.configurations.end(), kind) != goal.configurations.end())
+                    throw InputError(where, "configuration listed twice");
+                goal.configurations.push_back(kind);
+            } catch (const InputError& error) {
+                throw InputError(where, error.message());
+            }
+        }
+    }
+    c.target = goal;
+    if (const toml::node* node = t.get("min_runs")) c.min_runs = integer(context, *node, "campaign.min_runs", 1, 100000000);
+    if (const toml::node* node = t.get("max_runs")) c.max_runs = integer(context, *node, "campaign.max_runs", 1, 100000000);
+    if (c.min_runs > c.max_runs)
+        throw InputError(at(context, *t.get("min_runs"), "campaign.min_runs"),
+                         "min_runs " + std::to_string(c.min_runs) + " is above max_runs " + std::to_string(c.max_runs));
+}
+
+/// Each stratum's runs from the allocation (once the faults are known); `runs` becomes the largest.
+void allocate(const Context& context, const toml::table& t, Campaign& c) {
+    try {
+        apply_allocation(c);
+    } catch (const InputError& error) {
+        throw InputError(at(context, *t.get("target_upper"), "campaign.target_upper"), error.message());
     }
 }
 
@@ -428,6 +504,7 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
     c.file_hash = fnv1a_hex(text_bytes);
     const toml::table& campaign = *root.get("campaign")->as_table();
     read_campaign_table(context, campaign, c);
+    read_allocation(context, campaign, c);
     read_scenario(context, campaign, c);
     if (const toml::node* set = root.get("set")) read_set(context, *set->as_table(), c);
     // The run ends as an overrun once past the runway and its margin.
@@ -449,6 +526,7 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
         for (const toml::node& criterion : *criteria->as_array())
             read_criterion(context, *criterion.as_table(), index++, c);
     }
+    allocate(context, campaign, c);
     return c;
 }
 

@@ -11,6 +11,7 @@
 
 #include "batch_landing.h"
 #include "outcomes.h"
+#include "record_layout.h"
 #include "record_reader.h"
 #include "run.h"
 #include "sampler.h"
@@ -26,18 +27,37 @@ struct CampaignContext {
     RecordChecker records;
     const std::vector<Stratum>& strata;
     const RecordCodec& codec;
+    const RecordLayout& layout;
     ControllerDesign design;
     IntegratorSettings settings;
     RunSampler sampler;
+    /// Per configuration, per stratum: the stratum whose landings it has there (source_strata).
+    std::vector<std::vector<int>> sources;
+    bool reuse_inert;
 
-    explicit CampaignContext(const Campaign& c)
+    CampaignContext(const Campaign& c, bool reuse)
         : campaign(c),
           records(c),
           strata(records.strata()),
           codec(records.codec()),
+          layout(records.layout()),
           design(design_controller(c.scenario.parameters)),
           settings(integrator_settings(c.scenario.parameters)),
-          sampler(c) {}
+          sampler(c),
+          reuse_inert(reuse) {
+        for (const Configuration configuration : c.configurations)
+            sources.push_back(source_strata(c, strata, configuration));
+    }
+
+    /// The stratum whose record (same run, same configuration) is this one's landing,
+    /// when it is not simulated: its inert faults removed, and that run within the
+    /// engine's range (`first_units`: where the range begins), so already in the
+    /// checkpoint or done in the same block. −1: simulate it.
+    int reused_source(int stratum, long run, int configuration, long first_units) const {
+        const int source = sources[static_cast<std::size_t>(configuration)][static_cast<std::size_t>(stratum)];
+        if (!reuse_inert || source == stratum || run < layout.runs_within(source, first_units)) return -1;
+        return source;
+    }
 };
 
 /// Sets `r.twin` (STATISTICS.md "Twin") where no simulation is needed: the run itself
@@ -85,15 +105,27 @@ struct BlockWork {
     const CampaignContext& context;
     Checkpoint& checkpoint;
     const EngineOptions& options;
-    long first, last;                    ///< runs [first, last) of every stratum
+    long first, last;                    ///< progress units [first, last) (record_layout.h)
+    long range_first;                    ///< where the engine's range begins, in units
+    std::vector<long> block_items;       ///< items of strata [0, s] in the block, cumulative
     std::atomic<long> next{0};           ///< the next item index in the block
     std::atomic<long>& items_done;
     std::atomic<long>& overruns;
     long items_total;
-    /// True when item (stratum · runs + run) was finished by an earlier attempt (`record`
-    /// and `buffer`, of the item's records' length, are scratch).
-    std::function<bool(long item, RunRecord& record, std::span<double> buffer)> already_done;
+    /// True when the simulated records of (stratum, run) were finished by an earlier attempt
+    /// (`record` and `buffer`, of the item's records' length, are scratch).
+    std::function<bool(int stratum, long run, RunRecord& record, std::span<double> buffer)> already_done;
     std::function<double()> elapsed;
+
+    /// The (stratum, run) of the block's i-th item.
+    std::pair<int, long> item(long i) const {
+        const auto s = static_cast<int>(std::upper_bound(block_items.begin(), block_items.end(), i) - block_items.begin());
+        const long before = s == 0 ? 0 : block_items[static_cast<std::size_t>(s) - 1];
+        return {s, context.layout.runs_within(s, first) + i - before};
+    }
+    bool simulated(int stratum, long run, int configuration) const {
+        return context.reused_source(stratum, run, configuration, range_first) < 0;
+    }
 };
 
 /// One thread's landings of a block, fed to its lanes (batch_landing.h): items are
@@ -112,6 +144,7 @@ public:
         for (ItemSlot& item : items_) {
             item.slots.resize(item_length);
             item.records.resize(static_cast<std::size_t>(configurations_));
+            item.simulated.resize(static_cast<std::size_t>(configurations_));
         }
         twins_waiting_.reserve(items_.size() * static_cast<std::size_t>(configurations_));
         if (work.already_done) resume_buffer_.resize(item_length);
@@ -135,8 +168,12 @@ public:
                 next_configuration_ = 0;
                 if (current_ < 0) return false;
             }
+            ItemSlot& item = items_[static_cast<std::size_t>(current_)];
+            while (!item.simulated[static_cast<std::size_t>(next_configuration_)]) ++next_configuration_;
             slot.item = current_;
             slot.configuration = next_configuration_++;
+            while (next_configuration_ < configurations_ && !item.simulated[static_cast<std::size_t>(next_configuration_)])
+                ++next_configuration_;
             slot.twin = false;
             slot.run.start(items_[static_cast<std::size_t>(current_)].sampled.spec,
                            campaign_.configurations[static_cast<std::size_t>(slot.configuration)], period_s);
@@ -167,9 +204,10 @@ private:
         SampledRun sampled;
         int stratum = 0;
         long run = 0;
-        int pending = 0;      ///< configurations not finished yet
+        int pending = 0;      ///< simulated configurations not finished yet
         long overruns = 0;
         bool in_use = false;
+        std::vector<bool> simulated;     ///< per configuration: simulated here (else reused after the block)
         std::vector<RunRecord> records;  ///< per configuration, until encoded
         std::vector<double> slots;       ///< the item's encoded records, configuration by configuration
     };
@@ -190,7 +228,10 @@ private:
         work_.context.codec.encode(
             record, std::span(item.slots).subspan(static_cast<std::size_t>(configuration) * length, length));
         if (--item.pending > 0) return;
-        work_.checkpoint.write(record_slot(campaign_, item.stratum, item.run, 0), item.slots);
+        for (int c = 0; c < configurations_; ++c)
+            if (item.simulated[static_cast<std::size_t>(c)])
+                work_.checkpoint.write(work_.context.layout.slot(item.stratum, item.run, c),
+                                       std::span(item.slots).subspan(static_cast<std::size_t>(c) * length, length));
         work_.overruns += item.overruns;
         const long done = ++work_.items_done;
         if (work_.options.progress)
@@ -198,26 +239,28 @@ private:
         item.in_use = false;
     }
 
-    /// Samples the block's next item not done yet into a free slot; −1 when none is left
-    /// (or the campaign is interrupted).
+    /// Samples the block's next item to simulate, not done yet, into a free slot; −1
+    /// when none is left (or the campaign is interrupted).
     int take_item() {
-        const long runs_in_block = work_.last - work_.first;
-        const long block_items = static_cast<long>(work_.context.strata.size()) * runs_in_block;
+        const long block_items = work_.block_items.back();
         for (;;) {
             if (work_.options.interrupt && work_.options.interrupt->load()) return -1;
             const long i = work_.next.fetch_add(1);
             if (i >= block_items) return -1;
-            const auto stratum = static_cast<int>(i / runs_in_block);
-            const long run = work_.first + i % runs_in_block;
-            if (work_.already_done && work_.already_done(stratum * campaign_.runs + run, record_, resume_buffer_))
-                continue;
+            const auto [stratum, run] = work_.item(i);
+            int simulated = 0;
+            for (int c = 0; c < configurations_; ++c) simulated += work_.simulated(stratum, run, c) ? 1 : 0;
+            if (simulated == 0) continue;  // every configuration reuses another stratum's landing
+            if (work_.already_done && work_.already_done(stratum, run, record_, resume_buffer_)) continue;
             std::size_t free = 0;
             while (items_[free].in_use) ++free;  // a free slot exists: width lanes hold at most width − 1 others
             ItemSlot& item = items_[free];
             work_.context.sampler.sample(work_.context.strata[static_cast<std::size_t>(stratum)], run, item.sampled);
             item.stratum = stratum;
             item.run = run;
-            item.pending = configurations_;
+            item.pending = simulated;
+            for (int c = 0; c < configurations_; ++c)
+                item.simulated[static_cast<std::size_t>(c)] = work_.simulated(stratum, run, c);
             item.overruns = 0;
             item.in_use = true;
             return static_cast<int>(free);
@@ -236,23 +279,65 @@ private:
     std::vector<double> resume_buffer_;
 };
 
-}  // namespace
-
-std::size_t record_slot(const Campaign& campaign, int stratum, long run, int configuration) {
-    const auto configurations = campaign.configurations.size();
-    return (static_cast<std::size_t>(stratum) * static_cast<std::size_t>(campaign.runs) +
-            static_cast<std::size_t>(run)) * configurations + static_cast<std::size_t>(configuration);
+/// Fills the records of block [first, last) that reuse another stratum's landing
+/// (CampaignContext::reused_source): the source's landing with this run's own strata,
+/// weight and fault draws, its twin set as simulating it would. A source not finished
+/// (an interrupted block) leaves its slot for the resume. Returns the items it completed
+/// that had nothing to simulate.
+long fill_reused_records(const CampaignContext& context, Checkpoint& checkpoint, long range_first, long first,
+                         long last, int threads) {
+    const RecordLayout& layout = context.layout;
+    const auto configurations = static_cast<int>(context.campaign.configurations.size());
+    std::vector<std::pair<int, long>> items;
+    for (int s = 0; s < layout.strata(); ++s)
+        for (long run = layout.runs_within(s, first); run < layout.runs_within(s, last); ++run)
+            for (int c = 0; c < configurations; ++c)
+                if (context.reused_source(s, run, c, range_first) >= 0) {
+                    items.emplace_back(s, run);
+                    break;
+                }
+    std::atomic<long> completed{0};
+    const std::size_t length = context.codec.length();
+#pragma omp parallel num_threads(threads)
+    {
+        SampledRun sampled;
+        RunRecord source, record;
+        RunSpec unused;
+        std::vector<double> slot(length);
+#pragma omp for schedule(dynamic, 64)
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            const auto [stratum, run] = items[i];
+            context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, sampled);
+            bool all_reused = true;
+            for (int c = 0; c < configurations; ++c) {
+                const int from = context.reused_source(stratum, run, c, range_first);
+                all_reused = all_reused && from >= 0;
+                if (from < 0) continue;
+                checkpoint.read(layout.slot(from, run, c), slot);
+                if (!context.records.read(slot, {checkpoint.path(), from, run, c}, source)) continue;
+                fill_record(sampled, stratum, run, c, RunOutcome{source.landing, source.monitor_trip_time_s}, record);
+                twin_without_simulation(context, sampled, record, unused);
+                context.codec.encode(record, slot);
+                checkpoint.write(layout.slot(stratum, run, c), slot);
+            }
+            if (all_reused) ++completed;
+        }
+    }
+    return completed;
 }
 
+}  // namespace
+
 EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options) {
-    const CampaignContext context(campaign);
-    const auto strata_count = static_cast<long>(context.strata.size());
+    const CampaignContext context(campaign, options.reuse_inert);
+    const RecordLayout& layout = context.layout;
     const auto configurations = static_cast<int>(campaign.configurations.size());
     const std::size_t length = context.codec.length();
     const long begin = options.run_begin;
     const long end = options.run_end < 0 ? campaign.runs : options.run_end;
     const long block = options.block_runs > 0 ? options.block_runs : std::max(64L, (campaign.runs + 9) / 10);
-    const long items_total = strata_count * (end - begin);
+    long items_total = 0;
+    for (int s = 0; s < layout.strata(); ++s) items_total += layout.runs_within(s, end) - layout.runs_within(s, begin);
     const auto start = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
@@ -262,31 +347,31 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const std::size_t slots_per_item = static_cast<std::size_t>(configurations);
     RunRecord scratch;
     std::vector<double> item_slots(length * slots_per_item);
-    const auto finished = [&](long item, RunRecord& record, std::span<double> buffer, long* item_overruns) {
-        const std::size_t first = static_cast<std::size_t>(item) * slots_per_item;
+    // True when every simulated record of (stratum, run) is in the checkpoint.
+    const auto finished = [&](int stratum, long run, RunRecord& record, std::span<double> buffer, long* item_overruns) {
+        const std::size_t first = layout.slot(stratum, run, 0);
         const bool any_written = std::any_of(written.begin(), written.end(), [&](const auto& range) {
             return first < range.second && first + slots_per_item > range.first;
         });
         if (!any_written) return false;
         checkpoint.read_many(first, slots_per_item, buffer);
         for (int c = 0; c < configurations; ++c) {
+            if (context.reused_source(stratum, run, c, begin) >= 0) continue;
             const auto slot = buffer.subspan(static_cast<std::size_t>(c) * length, length);
-            if (!context.records.read(slot, {checkpoint.path(), static_cast<int>(item / campaign.runs),
-                                             item % campaign.runs, c},
-                                      record))
-                return false;
+            if (!context.records.read(slot, {checkpoint.path(), stratum, run, c}, record)) return false;
             if (item_overruns && is_overrun(campaign, record)) ++*item_overruns;
         }
         return true;
     };
     std::atomic<long> items_done{0}, overruns{0};
-    long next_item = 0;  // ranges ascend; one item may straddle two
+    std::size_t next_item = 0;  // ranges ascend; one item may straddle two
     for (const auto& [first_slot, last_slot] : written)
-        for (long item = std::max(next_item, static_cast<long>(first_slot / slots_per_item));
-             item < static_cast<long>((last_slot + slots_per_item - 1) / slots_per_item); next_item = ++item) {
-            if (item % campaign.runs < begin || item % campaign.runs >= end) continue;
+        for (std::size_t item = std::max(next_item, first_slot / slots_per_item);
+             item < (last_slot + slots_per_item - 1) / slots_per_item && item < layout.items(); next_item = ++item) {
+            const auto [stratum, run] = layout.item_position(item);
+            if (run < layout.runs_within(stratum, begin) || run >= layout.runs_within(stratum, end)) continue;
             long item_overruns = 0;
-            if (finished(item, scratch, item_slots, &item_overruns)) {
+            if (finished(stratum, run, scratch, item_slots, &item_overruns)) {
                 ++items_done;
                 overruns += item_overruns;
             }
@@ -299,10 +384,14 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
     for (long first = begin; first < end; first += block) {
         const long last = std::min(first + block, end);
-        BlockWork work{context, checkpoint, options, first, last, {}, items_done, overruns, items_total, {}, elapsed};
+        BlockWork work{context, checkpoint, options, first, last, begin, {}, {}, items_done, overruns, items_total, {},
+                       elapsed};
+        for (int s = 0; s < layout.strata(); ++s)
+            work.block_items.push_back((s == 0 ? 0 : work.block_items.back()) + layout.runs_within(s, last) -
+                                       layout.runs_within(s, first));
         if (!written.empty())
-            work.already_done = [&](long item, RunRecord& record, std::span<double> buffer) {
-                return finished(item, record, buffer, nullptr);
+            work.already_done = [&](int stratum, long run, RunRecord& record, std::span<double> buffer) {
+                return finished(stratum, run, record, buffer, nullptr);
             };
 #pragma omp parallel num_threads(options.threads)
         {
@@ -316,6 +405,8 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
             }
         }
         if (failure) std::rethrow_exception(failure);
+        items_done += fill_reused_records(context, checkpoint, begin, first, last, options.threads);
+        if (options.progress) options.progress({items_done.load(), items_total, overruns.load(), elapsed()});
         if (options.interrupt && options.interrupt->load()) {
             result.interrupted = true;
             break;
@@ -338,7 +429,7 @@ Parameters run_plant(const Campaign& campaign, int stratum, long run) {
 }
 
 RunRecord replay_run(const Campaign& campaign, int stratum, long run, int configuration, TickObserver* observer) {
-    const CampaignContext context(campaign);
+    const CampaignContext context(campaign, false);
     SampledRun sampled;
     context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, sampled);
     sampled.spec.configuration = campaign.configurations[static_cast<std::size_t>(configuration)];

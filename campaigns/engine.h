@@ -34,24 +34,25 @@ struct EngineOptions {
     const std::atomic<bool>* interrupt = nullptr;
     /// Called after each finished item, from any worker thread (must be thread-safe).
     std::function<void(const EngineProgress&)> progress;
-    /// Called after each block with the runs per stratum done so far; true stops the campaign there.
+    /// Called after each block with the progress units done so far; true stops the campaign there.
     std::function<bool(long runs_done)> stop_after_block;
-    long block_runs = 0;   ///< runs per block; 0: about a tenth of the campaign, at least 64
-    /// The runs of every stratum and configuration to do: [run_begin, run_end) (a shard);
-    /// run_end < 0 means campaign.runs.
+    long block_runs = 0;   ///< units per block; 0: about a tenth of the campaign, at least 64
+    /// The progress units to do (record_layout.h): [run_begin, run_end) (a shard); run_end
+    /// < 0 means campaign.runs. With equal runs per stratum a unit is a run of every stratum.
     long run_begin = 0;
     long run_end = -1;
+    /// A stratum holding a fault that is inert in a configuration (fault_acts_in) takes its
+    /// landings there from the stratum without that fault (source_strata), not simulating
+    /// them again; false simulates every one (the records are the same bits).
+    bool reuse_inert = true;
 };
 
 struct EngineResult {
-    long runs_done = 0;    ///< per stratum (and configuration): runs [run_begin, runs_done) are done
+    long runs_done = 0;    ///< progress units [run_begin, runs_done) are done
     bool interrupted = false;
     bool stopped_early = false;
     double wall_time_s = 0;
 };
-
-/// The slot of (stratum, run, configuration) in the checkpoint.
-std::size_t record_slot(const Campaign& campaign, int stratum, long run, int configuration);
 
 /// Runs the campaign's missing runs into `checkpoint` (created or resumed by the caller).
 EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options);

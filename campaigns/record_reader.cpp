@@ -2,13 +2,15 @@
 
 #include <cmath>
 
-#include "engine.h"
 #include "input_error.h"
 #include "parameter_table.h"
 
 namespace isbs {
 RecordChecker::RecordChecker(const Campaign& campaign)
-    : campaign_(campaign), strata_(campaign_strata(campaign)), codec_(campaign.inputs.size(), campaign.faults.size()) {
+    : campaign_(campaign),
+      strata_(campaign_strata(campaign)),
+      codec_(campaign.inputs.size(), campaign.faults.size()),
+      layout_(campaign) {
     for (const CampaignInput& input : campaign.inputs) {
         if (input.is_runway()) {
             input_ranges_.emplace_back(0.0, static_cast<double>(input.distribution.names.size()) - 1.0);
@@ -59,10 +61,11 @@ bool RecordChecker::read(std::span<const double> slot, const SlotAddress& addres
     return true;
 }
 
-void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done,
+void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long units_done,
                      const std::function<void(const RunRecord&)>& visit) {
     const RecordChecker checker(campaign);
     const RecordCodec& codec = checker.codec();
+    const RecordLayout& layout = checker.layout();
     const std::vector<Stratum>& all_strata = checker.strata();
     const auto strata = static_cast<int>(all_strata.size());
     const auto configurations = campaign.configurations.size();
@@ -70,11 +73,11 @@ void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, lon
     // Stratified twins: the no-fault stratum (read first) in the same run and configuration.
     std::vector<TwinOutcome> no_fault_stratum;
     if (campaign.mode == CampaignMode::stratified)
-        no_fault_stratum.resize(static_cast<std::size_t>(runs_done) * configurations);
+        no_fault_stratum.resize(static_cast<std::size_t>(layout.runs_within(0, units_done)) * configurations);
     RunRecord record;
     for (int s = 0; s < strata; ++s) {
-        for (long run = 0; run < runs_done; ++run) {
-            checkpoint.read_many(record_slot(campaign, s, run, 0), configurations, slots);
+        for (long run = 0; run < layout.runs_within(s, units_done); ++run) {
+            checkpoint.read_many(layout.slot(s, run, 0), configurations, slots);
             for (std::size_t c = 0; c < configurations; ++c) {
                 const std::span<const double> slot(slots.data() + c * codec.length(), codec.length());
                 if (!checker.read(slot, {checkpoint.path(), s, run, static_cast<int>(c)}, record))

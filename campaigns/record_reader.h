@@ -11,6 +11,7 @@
 
 #include "campaign.h"
 #include "checkpoint.h"
+#include "record_layout.h"
 #include "run_record.h"
 #include "strata.h"
 
@@ -32,6 +33,7 @@ public:
 
     const std::vector<Stratum>& strata() const { return strata_; }
     const RecordCodec& codec() const { return codec_; }
+    const RecordLayout& layout() const { return layout_; }
 
     /// Decodes the slot's doubles into `record`: false when it was never finished;
     /// InputError naming the file, the record and the field when it is corrupt or
@@ -45,14 +47,15 @@ private:
     const Campaign& campaign_;
     std::vector<Stratum> strata_;
     RecordCodec codec_;
+    RecordLayout layout_;
     std::vector<std::pair<double, double>> input_ranges_;  ///< per input: [low, high] (runway: category indices)
 };
 
-/// Calls `visit` for every record of runs [0, runs_done) in index order: stratum by
-/// stratum, run by run, configuration by configuration, with the stratified twins
-/// filled in from the no-fault stratum; InputError naming the first missing or
-/// corrupt record.
-void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done,
+/// Calls `visit` for every record done after `units_done` progress units (record_layout.h)
+/// in index order: stratum by stratum, run by run, configuration by configuration, with
+/// the stratified twins filled in from the no-fault stratum; InputError naming the
+/// first missing or corrupt record.
+void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long units_done,
                      const std::function<void(const RunRecord&)>& visit);
 
 }  // namespace isbs

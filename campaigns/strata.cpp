@@ -1,6 +1,7 @@
 #include "strata.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace isbs {
 namespace {
@@ -98,6 +99,26 @@ std::string combination_label(const Campaign& campaign, std::uint64_t mask) {
     for (std::size_t i = 0; i < campaign.faults.size(); ++i)
         if ((mask >> i) & 1U) label += (label.empty() ? "" : "+") + campaign.faults[i].name;
     return label;
+}
+
+std::uint64_t acting_faults(const Campaign& campaign, Configuration configuration) {
+    std::uint64_t mask = 0;
+    for (std::size_t i = 0; i < campaign.faults.size(); ++i)
+        if (fault_acts_in(campaign.faults[i].kind, configuration)) mask |= std::uint64_t{1} << i;
+    return mask;
+}
+
+std::vector<int> source_strata(const Campaign& campaign, const std::vector<Stratum>& strata,
+                               Configuration configuration) {
+    std::unordered_map<std::uint64_t, int> index;
+    for (std::size_t s = 0; s < strata.size(); ++s) index.emplace(strata[s].mask, static_cast<int>(s));
+    const std::uint64_t acting = acting_faults(campaign, configuration);
+    std::vector<int> sources;
+    sources.reserve(strata.size());
+    for (std::size_t s = 0; s < strata.size(); ++s)
+        // A subset of an enumerated combination is enumerated too (it has fewer faults).
+        sources.push_back(strata[s].sampled_faults ? static_cast<int>(s) : index.at(strata[s].mask & acting));
+    return sources;
 }
 
 }  // namespace isbs

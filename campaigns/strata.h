@@ -41,4 +41,13 @@ double combination_probability(const Campaign& campaign, std::uint64_t mask);
 /// "no-fault", or the fault names joined by "+", in campaign order.
 std::string combination_label(const Campaign& campaign, std::uint64_t mask);
 
+/// The campaign's faults that act in `configuration` (fault_acts_in), as a mask.
+std::uint64_t acting_faults(const Campaign& campaign, Configuration configuration);
+
+/// For each stratum, the stratum of its faults that act in `configuration`: itself when
+/// all do; otherwise its landings there are those of that smaller combination (the
+/// inert faults change nothing), and 0, the no-fault stratum, when none acts.
+std::vector<int> source_strata(const Campaign& campaign, const std::vector<Stratum>& strata,
+                               Configuration configuration);
+
 }  // namespace isbs

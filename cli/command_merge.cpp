@@ -39,7 +39,8 @@ int run_merge(const MergeOptions& options) {
     const std::vector<Stratum>& all_strata = checker.strata();
     const auto strata = static_cast<int>(all_strata.size());
     const std::size_t configurations = campaign.configurations.size();
-    const std::size_t slots = static_cast<std::size_t>(strata) * static_cast<std::size_t>(campaign.runs) * configurations;
+    const RecordLayout& layout = checker.layout();
+    const std::size_t slots = layout.slots();
     // Every shard's every record is checked (and a shard that lacks one named) before
     // anything is written.
     std::vector<std::unique_ptr<Checkpoint>> sources;
@@ -49,9 +50,9 @@ int run_merge(const MergeOptions& options) {
         sources.push_back(std::make_unique<Checkpoint>(file, campaign.file_hash, codec.length(), slots, true));
         std::vector<double> slot(codec.length());
         for (int s = 0; s < strata; ++s)
-            for (long run = manifest.run_begin; run < manifest.run_end; ++run)
+            for (long run = layout.runs_within(s, manifest.run_begin); run < layout.runs_within(s, manifest.run_end); ++run)
                 for (std::size_t c = 0; c < configurations; ++c) {
-                    sources.back()->read(record_slot(campaign, s, run, static_cast<int>(c)), slot);
+                    sources.back()->read(layout.slot(s, run, static_cast<int>(c)), slot);
                     if (!checker.read(slot, {file, s, run, static_cast<int>(c)}, scratch))
                         throw InputError({file, 0, ""}, "an unfinished shard: it lacks run " + std::to_string(run) +
                                                             " of stratum " + all_strata[static_cast<std::size_t>(s)].label +
@@ -64,10 +65,12 @@ int run_merge(const MergeOptions& options) {
         Checkpoint merged(records_path + ".partial", campaign.file_hash, codec.length(), slots, false);
         for (std::size_t k = 0; k < shards.size(); ++k) {
             const ShardManifest& manifest = shards[k].second;
-            const auto runs = static_cast<std::size_t>(manifest.run_end - manifest.run_begin);
-            std::vector<double> block(runs * configurations * codec.length());
+            std::vector<double> block;
             for (int s = 0; s < strata; ++s) {
-                const std::size_t first = record_slot(campaign, s, manifest.run_begin, 0);
+                const long begin = layout.runs_within(s, manifest.run_begin);
+                const auto runs = static_cast<std::size_t>(layout.runs_within(s, manifest.run_end) - begin);
+                block.resize(runs * configurations * codec.length());
+                const std::size_t first = layout.slot(s, begin, 0);
                 sources[k]->read_many(first, runs * configurations, block);
                 merged.write(first, block);
             }

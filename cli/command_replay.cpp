@@ -29,9 +29,6 @@ struct ReplayOptions {
 
 int run_replay(const ReplayOptions& options) {
     const Campaign campaign = load_campaign(options.file);
-    if (options.run < 0 || options.run >= campaign.runs)
-        throw InputError({"", 0, "--run"}, "run " + std::to_string(options.run) + " out of range: allowed range [0, " +
-                                               std::to_string(campaign.runs - 1) + "]");
     int configuration = 0;
     if (!options.configuration.empty()) {
         const Configuration kind = require_configuration(options.configuration, "--config");
@@ -51,6 +48,11 @@ int run_replay(const ReplayOptions& options) {
         }
         if (stratum < 0) throw InputError({"", 0, "--stratum"}, "unknown stratum '" + options.stratum + "' (strata: " + labels + ")");
     }
+    const long runs = campaign.stratum_runs[static_cast<std::size_t>(stratum)];
+    if (options.run < 0 || options.run >= runs)
+        throw InputError({"", 0, "--run"}, "run " + std::to_string(options.run) + " out of range: allowed range [0, " +
+                                               std::to_string(runs - 1) + "]" +
+                                               (strata.size() > 1 ? " in stratum " + strata[static_cast<std::size_t>(stratum)].label : ""));
 
     RunRecord record;
     if (options.trace_path.empty()) {

@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "html_report.h"
 #include "input_error.h"
+#include "record_layout.h"
 #include "run_record.h"
 
 namespace isbs::cli {
@@ -37,9 +38,8 @@ int run_report(const ReportOptions& options) {
     const long runs_done = summary["campaign"]["runs_done"].get<long>();
 
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::size_t slots =
-        campaign_strata(campaign).size() * static_cast<std::size_t>(campaign.runs) * campaign.configurations.size();
-    const Checkpoint records(options.dir + "/records.bin", campaign.file_hash, codec.length(), slots, true);
+    const Checkpoint records(options.dir + "/records.bin", campaign.file_hash, codec.length(),
+                             RecordLayout(campaign).slots(), true);
     const CampaignStatistics statistics = campaign_statistics(campaign, records, runs_done);
 
     const auto& p = summary["provenance"];

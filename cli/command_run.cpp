@@ -22,6 +22,7 @@
 #include "engine.h"
 #include "input_error.h"
 #include "progress.h"
+#include "record_layout.h"
 #include "shard.h"
 #ifdef ISBS_WITH_MPI
 #include "mpi_campaign.h"
@@ -92,9 +93,9 @@ int run_run(const RunOptions& options) {
         }
         throw InputError({checkpoint_path, 0, "--resume"}, "no checkpoint to resume from");
     }
-    const auto strata = campaign_strata(campaign);
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::size_t slots = strata.size() * static_cast<std::size_t>(campaign.runs) * campaign.configurations.size();
+    const RecordLayout layout(campaign);
+    const std::size_t slots = layout.slots();
     std::error_code no_file;
     const std::uintmax_t written = options.resume ? std::filesystem::file_size(checkpoint_path, no_file) : 0;
     check_campaign_fits(out, slots, codec.length(), no_file ? 0 : written, !shard);
@@ -102,8 +103,10 @@ int run_run(const RunOptions& options) {
     if (options.resume) remove_stale_temporaries(out);
     Checkpoint checkpoint(checkpoint_path, campaign.file_hash, codec.length(), slots, options.resume);
 
-    const long items_total =
-        static_cast<long>(strata.size()) * (shard ? shard->run_end - shard->run_begin : campaign.runs);
+    long items_total = 0;
+    for (int s = 0; s < layout.strata(); ++s)
+        items_total += shard ? layout.runs_within(s, shard->run_end) - layout.runs_within(s, shard->run_begin)
+                             : layout.runs(s);
     ProgressReporter progress(items_total);
     EngineOptions engine;
     engine.threads = threads;

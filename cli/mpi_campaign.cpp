@@ -17,33 +17,37 @@ namespace isbs::cli {
 namespace {
 
 constexpr int kTagRequest = 1;  ///< worker → 0: ready (payload: nothing)
-constexpr int kTagWork = 2;     ///< 0 → worker: runs [begin, end) (payload: two longs)
+constexpr int kTagWork = 2;     ///< 0 → worker: progress units [begin, end) (payload: two longs)
 constexpr int kTagStop = 3;     ///< 0 → worker: no more work
 constexpr int kTagResult = 4;   ///< worker → 0: the block's records, stratum by stratum
 constexpr int kTagFailure = 5;  ///< worker → 0: it failed (payload: the message); it asks for nothing more
 
 constexpr long kBlockRuns = 16;
 
-struct Layout {
-    std::size_t length;           ///< doubles per record
-    std::size_t configurations;
-    int strata;
-};
-
-Layout layout_of(const Campaign& campaign) {
-    return {RecordCodec(campaign.inputs.size(), campaign.faults.size()).length(), campaign.configurations.size(),
-            static_cast<int>(campaign_strata(campaign).size())};
+/// The records of units [begin, end), stratum by stratum (each stratum's runs are
+/// consecutive slots): (first slot, slot count) per stratum, and their doubles in all.
+std::vector<std::pair<std::size_t, std::size_t>> block_slots(const RecordLayout& layout, long begin, long end,
+                                                             std::size_t& doubles, std::size_t length) {
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    doubles = 0;
+    for (int s = 0; s < layout.strata(); ++s) {
+        const long first = layout.runs_within(s, begin);
+        const auto count = static_cast<std::size_t>(layout.runs_within(s, end) - first) * layout.configurations();
+        ranges.emplace_back(layout.slot(s, first, 0), count);
+        doubles += count * length;
+    }
+    return ranges;
 }
 
-/// True when every record of runs [begin, end) is already in the checkpoint.
-bool block_finished(const Campaign& campaign, const Checkpoint& checkpoint, const Layout& layout, long begin, long end) {
-    const RecordChecker checker(campaign);
-    std::vector<double> slot(layout.length);
+/// True when every record of units [begin, end) is already in the checkpoint.
+bool block_finished(const RecordChecker& checker, const Checkpoint& checkpoint, long begin, long end) {
+    const RecordLayout& layout = checker.layout();
+    std::vector<double> slot(checker.codec().length());
     RunRecord scratch;
-    for (int s = 0; s < layout.strata; ++s)
-        for (long run = begin; run < end; ++run)
-            for (std::size_t c = 0; c < layout.configurations; ++c) {
-                checkpoint.read(record_slot(campaign, s, run, static_cast<int>(c)), slot);
+    for (int s = 0; s < layout.strata(); ++s)
+        for (long run = layout.runs_within(s, begin); run < layout.runs_within(s, end); ++run)
+            for (std::size_t c = 0; c < layout.configurations(); ++c) {
+                checkpoint.read(layout.slot(s, run, static_cast<int>(c)), slot);
                 if (!checker.read(slot, {checkpoint.path(), s, run, static_cast<int>(c)}, scratch)) return false;
             }
     return true;
@@ -63,9 +67,9 @@ void work(const Campaign& campaign, const std::string& scratch_dir, int threads,
 }
 
 void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int threads, int lane_width) {
-    const Layout layout = layout_of(campaign);
-    const std::size_t slots = static_cast<std::size_t>(layout.strata) * static_cast<std::size_t>(campaign.runs) *
-                              layout.configurations;
+    const RecordChecker checker(campaign);
+    const RecordLayout& layout = checker.layout();
+    const std::size_t length = checker.codec().length();
     const std::string path = scratch_dir + "/rank-" + std::to_string(mpi_rank()) + ".bin";
     for (;;) {
         MPI_Send(nullptr, 0, MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD);
@@ -73,19 +77,22 @@ void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int t
         MPI_Status status;
         MPI_Recv(range, 2, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
         if (status.MPI_TAG == kTagStop) break;
-        Checkpoint local(path, campaign.file_hash, layout.length, slots, false);
+        Checkpoint local(path, campaign.file_hash, length, layout.slots(), false);
         EngineOptions options;
         options.threads = threads;
         options.lane_width = lane_width;
         options.run_begin = range[0];
         options.run_end = range[1];
         run_campaign(campaign, local, options);
-        const std::size_t per_stratum = static_cast<std::size_t>(range[1] - range[0]) * layout.configurations;
-        std::vector<double> records(static_cast<std::size_t>(layout.strata) * per_stratum * layout.length);
-        for (int s = 0; s < layout.strata; ++s)
-            local.read_many(record_slot(campaign, s, range[0], 0), per_stratum,
-                            std::span(records).subspan(static_cast<std::size_t>(s) * per_stratum * layout.length,
-                                                       per_stratum * layout.length));
+        std::size_t doubles = 0;
+        std::vector<double> records;
+        const auto ranges = block_slots(layout, range[0], range[1], doubles, length);
+        records.resize(doubles);
+        std::size_t at = 0;
+        for (const auto& [first, count] : ranges) {
+            local.read_many(first, count, std::span(records).subspan(at, count * length));
+            at += count * length;
+        }
         MPI_Send(range, 2, MPI_LONG, 0, kTagResult, MPI_COMM_WORLD);
         MPI_Send(records.data(), static_cast<int>(records.size()), MPI_DOUBLE, 0, kTagResult, MPI_COMM_WORLD);
     }
@@ -94,11 +101,12 @@ void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int t
 
 EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const std::atomic<bool>* interrupt) {
     const auto start = std::chrono::steady_clock::now();
-    const Layout layout = layout_of(campaign);
+    const RecordChecker checker(campaign);
+    const std::size_t length = checker.codec().length();
     std::vector<std::pair<long, long>> blocks;
     for (long begin = 0; begin < campaign.runs; begin += kBlockRuns) {
         const long end = std::min(begin + kBlockRuns, campaign.runs);
-        if (!block_finished(campaign, checkpoint, layout, begin, end)) blocks.emplace_back(begin, end);
+        if (!block_finished(checker, checkpoint, begin, end)) blocks.emplace_back(begin, end);
     }
     std::size_t next = 0;
     int stopped = 0;
@@ -121,14 +129,16 @@ EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const 
         if (status.MPI_TAG == kTagResult) {
             long range[2];
             MPI_Recv(range, 2, MPI_LONG, worker, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            const std::size_t per_stratum = static_cast<std::size_t>(range[1] - range[0]) * layout.configurations;
-            std::vector<double> records(static_cast<std::size_t>(layout.strata) * per_stratum * layout.length);
+            std::size_t doubles = 0;
+            const auto ranges = block_slots(checker.layout(), range[0], range[1], doubles, length);
+            std::vector<double> records(doubles);
             MPI_Recv(records.data(), static_cast<int>(records.size()), MPI_DOUBLE, worker, kTagResult, MPI_COMM_WORLD,
                      MPI_STATUS_IGNORE);
-            for (int s = 0; s < layout.strata; ++s)
-                checkpoint.write(record_slot(campaign, s, range[0], 0),
-                                 std::span(records).subspan(static_cast<std::size_t>(s) * per_stratum * layout.length,
-                                                            per_stratum * layout.length));
+            std::size_t at = 0;
+            for (const auto& [first, count] : ranges) {
+                checkpoint.write(first, std::span(records).subspan(at, count * length));
+                at += count * length;
+            }
             continue;
         }
         MPI_Recv(nullptr, 0, MPI_BYTE, worker, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "intervals.h"
+#include "record_layout.h"
 #include "record_reader.h"
 
 namespace isbs {
@@ -44,8 +45,9 @@ std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stra
                                 long runs_done) {
     std::vector<double> weights;
     weights.reserve(rows.size());
+    const RecordLayout layout(campaign);
     for (const Row& row : rows) {
-        const double n = static_cast<double>(runs_done);
+        const auto n = static_cast<double>(layout.runs_within(row.stratum, runs_done));
         if (campaign.mode == CampaignMode::stratified)
             weights.push_back(strata[static_cast<std::size_t>(row.stratum)].weight / n);
         else
@@ -59,10 +61,7 @@ CombinationScope no_fault_combination() { return {true, 0}; }
 CombinationScope faulty_combinations() { return {false, ~std::uint64_t{0}}; }
 
 CombinationScope acting_combinations(const Campaign& campaign, Configuration configuration) {
-    CombinationScope scope{false, 0};
-    for (std::size_t i = 0; i < campaign.faults.size(); ++i)
-        if (fault_acts_in(campaign.faults[i].kind, configuration)) scope.faults |= std::uint64_t{1} << i;
-    return scope;
+    return {false, acting_faults(campaign, configuration)};
 }
 
 std::vector<CombinationCount> combination_counts(const Campaign& campaign, const std::vector<Stratum>& strata,

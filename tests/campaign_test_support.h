@@ -8,6 +8,7 @@
 #include "campaign_statistics.h"
 #include "cli_runner.h"
 #include "engine.h"
+#include "record_layout.h"
 #include "runs_csv.h"
 
 namespace isbs::test {
@@ -28,8 +29,7 @@ inline CampaignRun run_in_process(const Campaign& campaign, int threads, const s
                                   std::function<void(const EngineProgress&)> progress = nullptr) {
     const std::string path = checkpoint_path.empty() ? make_temp_dir() + "/checkpoint.bin" : checkpoint_path;
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::size_t slots =
-        campaign_strata(campaign).size() * static_cast<std::size_t>(campaign.runs) * campaign.configurations.size();
+    const std::size_t slots = RecordLayout(campaign).slots();
     Checkpoint checkpoint(path, campaign.file_hash, codec.length(), slots, resume);
     EngineOptions options;
     options.threads = threads;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "allocation.h"
 #include "campaign_test_support.h"
 #include "sampler.h"
 
@@ -175,9 +176,11 @@ TEST_CASE("stratified and importance estimates agree with plain Monte Carlo with
     stratified.mode = CampaignMode::stratified;
     stratified.max_order = 3;
     stratified.runs = 45;  // 8 strata × 45 = 360 landings, as many as plain Monte Carlo
+    apply_allocation(stratified);
     Campaign importance = mc;
     importance.mode = CampaignMode::importance;
     importance.bias = 1.5;
+    apply_allocation(importance);
 
     const auto plain = run_in_process(mc, 2).statistics.configurations.front();
     const auto strat = run_in_process(stratified, 2).statistics.configurations.front();

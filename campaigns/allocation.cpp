@@ -1,0 +1,129 @@
+#include "allocation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+#include "input_error.h"
+
+namespace isbs {
+namespace {
+
+/// One target configuration's strata in scope (an acting fault: where an attributable
+/// event can happen), with the constants of their zero-event bound.
+struct TargetProblem {
+    std::vector<std::size_t> strata;   ///< indices into the campaign's strata
+    std::vector<double> weights;
+    double log_alpha_share;            ///< L = ln(α / 2m) < 0: U(n) = 1 − e^{L/n}
+    double budget;                     ///< T − r, what the strata in scope may add up to
+};
+
+/// The n ≥ |L|/2 (where w |U'(n)| = w |L| e^{L/n} / n² decreases) at which
+/// w |U'(n)| = slope, by bisection on log n; |L|/2 when even that is flatter.
+double runs_at_slope(double weight, double log_alpha_share, double slope) {
+    const double magnitude = -log_alpha_share;
+    const auto steepness = [&](double n) { return weight * magnitude * std::exp(log_alpha_share / n) / (n * n); };
+    double low = std::max(1.0, magnitude / 2), high = 1e15;
+    if (steepness(low) <= slope) return low;
+    for (int i = 0; i < 200 && high / low > 1 + 1e-12; ++i) {
+        const double mid = std::sqrt(low * high);
+        (steepness(mid) > slope ? low : high) = mid;
+    }
+    return high;
+}
+
+std::vector<long> runs_for_slope(const TargetProblem& problem, const Campaign& campaign, double slope) {
+    std::vector<long> runs;
+    for (const double w : problem.weights) {
+        const double n = std::ceil(runs_at_slope(w, problem.log_alpha_share, slope));
+        runs.push_back(static_cast<long>(std::clamp(n, static_cast<double>(campaign.min_runs),
+                                                    static_cast<double>(campaign.max_runs))));
+    }
+    return runs;
+}
+
+double zero_event_bound(const TargetProblem& problem, const std::vector<long>& runs) {
+    double bound = 0;
+    for (std::size_t j = 0; j < runs.size(); ++j)
+        bound += problem.weights[j] * -std::expm1(problem.log_alpha_share / static_cast<double>(runs[j]));
+    return bound;
+}
+
+/// The fewest runs per stratum in scope reaching the budget (all at max_runs when
+/// nothing does): the common slope found by bisection on its logarithm.
+std::vector<long> solve(const TargetProblem& problem, const Campaign& campaign) {
+    double steep = 1e300, flat = 1e-300;   // steep: few runs (infeasible); flat: many runs
+    if (zero_event_bound(problem, runs_for_slope(problem, campaign, flat)) > problem.budget)
+        return runs_for_slope(problem, campaign, flat);
+    for (int i = 0; i < 300 && steep / flat > 1 + 1e-13; ++i) {
+        const double mid = std::sqrt(steep * flat);
+        (zero_event_bound(problem, runs_for_slope(problem, campaign, mid)) <= problem.budget ? flat : steep) = mid;
+    }
+    return runs_for_slope(problem, campaign, flat);
+}
+
+std::string number_text(double x) {
+    std::ostringstream out;
+    out << x;
+    return out.str();
+}
+
+}  // namespace
+
+void apply_allocation(Campaign& campaign) {
+    campaign.stratum_runs = allocate_runs(campaign, campaign_strata(campaign));
+    campaign.runs = *std::max_element(campaign.stratum_runs.begin(), campaign.stratum_runs.end());
+}
+
+double zero_event_upper(long trials, double alpha) {
+    return -std::expm1(std::log(alpha / 2) / static_cast<double>(trials));
+}
+
+double target_per_landing(const Campaign& campaign) {
+    const AllocationTarget& target = *campaign.target;
+    return target.per == CriterionPer::flight_hour ? target.upper * campaign.flight_hours : target.upper;
+}
+
+std::vector<long> allocate_runs(const Campaign& campaign, const std::vector<Stratum>& strata) {
+    if (campaign.allocation == RunAllocation::equal) return std::vector<long>(strata.size(), campaign.runs);
+
+    const double alpha = 1 - campaign.confidence;
+    const double target = target_per_landing(campaign);
+    std::vector<long> runs(strata.size(), campaign.min_runs);
+    for (const Configuration configuration : campaign.target->configurations) {
+        const std::uint64_t acting = acting_faults(campaign, configuration);
+        TargetProblem problem;
+        for (std::size_t s = 0; s < strata.size(); ++s)
+            if ((strata[s].mask & acting) != 0 && strata[s].weight > 0) {
+                problem.strata.push_back(s);
+                problem.weights.push_back(strata[s].weight);
+            }
+        const double residual = residual_mass(campaign, acting);
+        problem.budget = target - residual;
+        if (problem.budget <= 0)
+            throw InputError({campaign.file, 0, "campaign.target_upper"},
+                             "unreachable in " + std::string(configuration_info(configuration).id) +
+                                 ": the fault combinations beyond max_order = " + std::to_string(campaign.max_order) +
+                                 " alone weigh " + number_text(residual) + " per landing, the target is " +
+                                 number_text(target) + " per landing; raise max_order");
+        if (problem.strata.empty()) continue;  // no fault acts there: the failure risk is exactly 0
+        problem.log_alpha_share = std::log(alpha / (2.0 * static_cast<double>(problem.strata.size())));
+        const std::vector<long> needed = solve(problem, campaign);
+        for (std::size_t j = 0; j < needed.size(); ++j)
+            runs[problem.strata[j]] = std::max(runs[problem.strata[j]], needed[j]);
+    }
+
+    // Every stratum at least as many runs as each stratum it is a part of (the larger
+    // combinations come later in campaign_strata order), the no-fault stratum the most.
+    std::unordered_map<std::uint64_t, std::size_t> index;
+    for (std::size_t s = 0; s < strata.size(); ++s) index.emplace(strata[s].mask, s);
+    for (std::size_t s = strata.size(); s-- > 1;)
+        for (const int fault : strata[s].forced) {
+            const std::size_t part = index.at(strata[s].mask & ~(std::uint64_t{1} << fault));
+            runs[part] = std::max(runs[part], runs[s]);
+        }
+    return runs;
+}
+
+}  // namespace isbs

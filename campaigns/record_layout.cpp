@@ -1,0 +1,25 @@
+#include "record_layout.h"
+
+#include <algorithm>
+
+namespace isbs {
+
+RecordLayout::RecordLayout(const Campaign& campaign)
+    : runs_(campaign.stratum_runs), configurations_(campaign.configurations.size()), units_(campaign.runs) {
+    offsets_.push_back(0);
+    for (const long n : runs_) offsets_.push_back(offsets_.back() + static_cast<std::size_t>(n));
+}
+
+long RecordLayout::runs_within(int stratum, long units) const {
+    const long n = runs(stratum);
+    if (n == units_) return units;
+    return static_cast<long>(static_cast<long long>(n) * units / units_);  // n, U ≤ 1e8: no overflow
+}
+
+std::pair<int, long> RecordLayout::item_position(std::size_t item) const {
+    const auto after = std::upper_bound(offsets_.begin(), offsets_.end(), item);
+    const auto stratum = static_cast<std::size_t>(after - offsets_.begin()) - 1;
+    return {static_cast<int>(stratum), static_cast<long>(item - offsets_[stratum])};
+}
+
+}  // namespace isbs
