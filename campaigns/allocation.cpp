@@ -19,24 +19,31 @@ struct TargetProblem {
     double budget;                     ///< T − r, what the strata in scope may add up to
 };
 
-/// The n ≥ |L|/2 (where w |U'(n)| = w |L| e^{L/n} / n² decreases) at which
-/// w |U'(n)| = slope, by bisection on log n; |L|/2 when even that is flatter.
+/// The runs minimising slope · n + w U(n): on n ≥ |L|/2, where U is convex (w |U'(n)| =
+/// w |L| e^{L/n} / n² decreases), where w |U'(n)| = slope (bisection on log n); or one
+/// run, when that costs less (a stratum too light to be worth more).
 double runs_at_slope(double weight, double log_alpha_share, double slope) {
     const double magnitude = -log_alpha_share;
     const auto steepness = [&](double n) { return weight * magnitude * std::exp(log_alpha_share / n) / (n * n); };
+    const auto cost = [&](double n) { return slope * n - weight * std::expm1(log_alpha_share / n); };
     double low = std::max(1.0, magnitude / 2), high = 1e15;
-    if (steepness(low) <= slope) return low;
-    for (int i = 0; i < 200 && high / low > 1 + 1e-12; ++i) {
-        const double mid = std::sqrt(low * high);
-        (steepness(mid) > slope ? low : high) = mid;
+    if (steepness(low) > slope) {
+        for (int i = 0; i < 200 && high / low > 1 + 1e-12; ++i) {
+            const double mid = std::sqrt(low * high);
+            (steepness(mid) > slope ? low : high) = mid;
+        }
+        low = high;
     }
-    return high;
+    return cost(1.0) <= cost(low) ? 1.0 : low;
 }
 
-std::vector<long> runs_for_slope(const TargetProblem& problem, const Campaign& campaign, double slope) {
+/// Each stratum's runs at a common slope, rounded up (`round_up`) or down, within [min_runs, max_runs].
+std::vector<long> runs_for_slope(const TargetProblem& problem, const Campaign& campaign, double slope,
+                                 bool round_up = true) {
     std::vector<long> runs;
     for (const double w : problem.weights) {
-        const double n = std::ceil(runs_at_slope(w, problem.log_alpha_share, slope));
+        const double exact = runs_at_slope(w, problem.log_alpha_share, slope);
+        const double n = round_up ? std::ceil(exact) : std::floor(exact);
         runs.push_back(static_cast<long>(std::clamp(n, static_cast<double>(campaign.min_runs),
                                                     static_cast<double>(campaign.max_runs))));
     }
@@ -51,7 +58,9 @@ double zero_event_bound(const TargetProblem& problem, const std::vector<long>& r
 }
 
 /// The fewest runs per stratum in scope reaching the budget (all at max_runs when
-/// nothing does): the common slope found by bisection on its logarithm.
+/// nothing does): the common slope found by bisection on its logarithm, then, from
+/// those runs rounded down, one run at a time where it lowers the bound most (the
+/// greedy step is exact for a separable convex bound) until the budget is met.
 std::vector<long> solve(const TargetProblem& problem, const Campaign& campaign) {
     double steep = 1e300, flat = 1e-300;   // steep: few runs (infeasible); flat: many runs
     if (zero_event_bound(problem, runs_for_slope(problem, campaign, flat)) > problem.budget)
@@ -60,7 +69,24 @@ std::vector<long> solve(const TargetProblem& problem, const Campaign& campaign) 
         const double mid = std::sqrt(steep * flat);
         (zero_event_bound(problem, runs_for_slope(problem, campaign, mid)) <= problem.budget ? flat : steep) = mid;
     }
-    return runs_for_slope(problem, campaign, flat);
+    std::vector<long> runs = runs_for_slope(problem, campaign, flat, false);
+    const auto term = [&](std::size_t j, long n) {
+        return problem.weights[j] * -std::expm1(problem.log_alpha_share / static_cast<double>(n));
+    };
+    while (zero_event_bound(problem, runs) > problem.budget) {
+        std::size_t best = runs.size();
+        double best_gain = -1;
+        for (std::size_t j = 0; j < runs.size(); ++j) {
+            if (runs[j] >= campaign.max_runs) continue;
+            const double gain = term(j, runs[j]) - term(j, runs[j] + 1);
+            if (gain > best_gain) {
+                best_gain = gain;
+                best = j;
+            }
+        }
+        ++runs[best];  // a stratum below max_runs exists: all at the rounded-up runs meet the budget
+    }
+    return runs;
 }
 
 std::string number_text(double x) {
@@ -70,6 +96,29 @@ std::string number_text(double x) {
 }
 
 }  // namespace
+
+long equal_runs_for_target(const Campaign& campaign, const std::vector<Stratum>& strata) {
+    const double alpha = 1 - campaign.confidence;
+    long runs = 1;
+    for (const Configuration configuration : campaign.target->configurations) {
+        const std::uint64_t acting = acting_faults(campaign, configuration);
+        double weight = 0;
+        long counted = 0;
+        for (const Stratum& s : strata)
+            if ((s.mask & acting) != 0 && s.weight > 0) {
+                weight += s.weight;
+                ++counted;
+            }
+        if (counted == 0) continue;
+        // U(n) = 1 − e^{L/n} ≤ u  ⇔  n ≥ L / ln(1 − u).
+        const double share = (target_per_landing(campaign) - residual_mass(campaign, acting)) / weight;
+        const double log_alpha_share = std::log(alpha / (2.0 * static_cast<double>(counted)));
+        long n = share >= 1 ? 1 : static_cast<long>(std::ceil(log_alpha_share / std::log1p(-share)));
+        while (n > 1 && weight * zero_event_upper(n - 1, alpha / static_cast<double>(counted)) <= share * weight) --n;
+        runs = std::max(runs, n);
+    }
+    return runs;
+}
 
 void apply_allocation(Campaign& campaign) {
     campaign.stratum_runs = allocate_runs(campaign, campaign_strata(campaign));

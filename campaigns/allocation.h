@@ -23,6 +23,10 @@ namespace isbs {
 /// when the combinations beyond max_order alone weigh more than the target.
 std::vector<long> allocate_runs(const Campaign& campaign, const std::vector<Stratum>& strata);
 
+/// The runs per stratum an equal allocation needs to reach the campaign's target in
+/// every target configuration: the smallest n with Σ_s w_s U(n) + r ≤ T there.
+long equal_runs_for_target(const Campaign& campaign, const std::vector<Stratum>& strata);
+
 /// Sets campaign.stratum_runs from its allocation, and campaign.runs to the largest
 /// (done when a campaign file is loaded; again after editing a loaded campaign).
 void apply_allocation(Campaign& campaign);

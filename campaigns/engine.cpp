@@ -109,6 +109,7 @@ struct BlockWork {
     long range_first;                    ///< where the engine's range begins, in units
     std::vector<long> block_items;       ///< items of strata [0, s] in the block, cumulative
     std::atomic<long> next{0};           ///< the next item index in the block
+    std::atomic<long> landings{0};       ///< landings integrated (twins included)
     std::atomic<long>& items_done;
     std::atomic<long>& overruns;
     long items_total;
@@ -150,6 +151,8 @@ public:
         if (work.already_done) resume_buffer_.resize(item_length);
     }
 
+    long landings() const { return landings_; }
+
     bool next(int lane, QueuedLanding& landing) override {
         LaneSlot& slot = lanes_[static_cast<std::size_t>(lane)];
         const double period_s = work_.context.design.nominal.controller.period_s;
@@ -183,6 +186,7 @@ public:
     }
 
     void finished(int lane, const LandingResult& result) override {
+        ++landings_;
         LaneSlot& slot = lanes_[static_cast<std::size_t>(lane)];
         ItemSlot& item = items_[static_cast<std::size_t>(slot.item)];
         RunRecord& record = item.records[static_cast<std::size_t>(slot.configuration)];
@@ -272,6 +276,7 @@ private:
     int configurations_;
     std::vector<ItemSlot> items_;
     std::vector<LaneSlot> lanes_;
+    long landings_ = 0;
     int current_ = -1;
     int next_configuration_ = 0;
     RunRecord record_;  ///< scratch for reading back finished items
@@ -384,7 +389,7 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
     for (long first = begin; first < end; first += block) {
         const long last = std::min(first + block, end);
-        BlockWork work{context, checkpoint, options, first, last, begin, {}, {}, items_done, overruns, items_total, {},
+        BlockWork work{context, checkpoint, options, first, last, begin, {}, {}, {}, items_done, overruns, items_total, {},
                        elapsed};
         for (int s = 0; s < layout.strata(); ++s)
             work.block_items.push_back((s == 0 ? 0 : work.block_items.back()) + layout.runs_within(s, last) -
@@ -398,6 +403,7 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
             try {
                 WorkerQueue queue(work, width);
                 run_landings(width, context.design, context.settings, queue);
+                work.landings += queue.landings();
             } catch (...) {
                 const std::lock_guard lock(failure_mutex);
                 if (!failure) failure = std::current_exception();
@@ -405,6 +411,7 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
             }
         }
         if (failure) std::rethrow_exception(failure);
+        result.landings += work.landings;
         items_done += fill_reused_records(context, checkpoint, begin, first, last, options.threads);
         if (options.progress) options.progress({items_done.load(), items_total, overruns.load(), elapsed()});
         if (options.interrupt && options.interrupt->load()) {

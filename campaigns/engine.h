@@ -49,6 +49,7 @@ struct EngineOptions {
 
 struct EngineResult {
     long runs_done = 0;    ///< progress units [run_begin, runs_done) are done
+    long landings = 0;     ///< landings integrated (twins included; reused ones not)
     bool interrupted = false;
     bool stopped_early = false;
     double wall_time_s = 0;

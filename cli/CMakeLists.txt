@@ -6,6 +6,7 @@ add_executable(isbs
   main.cpp
   campaign_outputs.cpp
   command_merge.cpp
+  command_plan.cpp
   command_bench.cpp
   command_catalogues.cpp
   command_params.cpp

@@ -17,6 +17,7 @@
 #include "batch_landing.h"
 #include "campaign_file.h"
 #include "campaign_outputs.h"
+#include "campaign_plan.h"
 #include "command_options.h"
 #include "commands.h"
 #include "engine.h"
@@ -107,6 +108,7 @@ int run_run(const RunOptions& options) {
     for (int s = 0; s < layout.strata(); ++s)
         items_total += shard ? layout.runs_within(s, shard->run_end) - layout.runs_within(s, shard->run_begin)
                              : layout.runs(s);
+    std::cerr << plan_line(campaign, plan_campaign(campaign)) << "\n";
     ProgressReporter progress(items_total);
     EngineOptions engine;
     engine.threads = threads;

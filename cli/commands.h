@@ -20,5 +20,6 @@ Command add_run(CLI::App& app);
 Command add_replay(CLI::App& app);
 Command add_report(CLI::App& app);
 Command add_merge(CLI::App& app);
+Command add_plan(CLI::App& app);
 
 }  // namespace isbs::cli

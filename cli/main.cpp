@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
     add("simulate", "simulate one landing and print its result", isbs::cli::add_simulate);
     add("run", "run a campaign: thousands of landings with faults; writes runs.csv and summary.json",
         isbs::cli::add_run);
+    add("plan", "what a campaign will cost and prove: runs per stratum, landings, the zero-event bound, wall time",
+        isbs::cli::add_plan);
     add("replay", "re-run one run of a campaign alone", isbs::cli::add_replay);
     add("merge", "merge the shards of a campaign (isbs run --shard K/N) into its outputs", isbs::cli::add_merge);
     add("report", "rebuild report.html and junit.xml of a finished campaign from its records", isbs::cli::add_report);

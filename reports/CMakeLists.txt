@@ -1,5 +1,6 @@
 # isbs::reports — statistics, intervals, and the writers of a campaign's outputs.
 add_library(isbs_reports
+  campaign_plan.cpp
   campaign_rows.cpp
   campaign_statistics.cpp
   cut_sets.cpp

@@ -194,8 +194,9 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     s.hazards = hazard_classification(campaign, strata, rows, configuration);
     s.single_failures = single_failure_checks(campaign, rows, s.fault_free_distance_m);
     if (campaign.mode == CampaignMode::stratified) {
+        const std::vector<int> sources = source_strata(campaign, strata, configuration);
         for (std::size_t k = 0; k < strata.size(); ++k) {
-            StratumSummary st{strata[k].label, strata[k].weight, 0, 0, 0, {}};
+            StratumSummary st{strata[k].label, strata[k].weight, 0, 0, 0, {}, {}, ""};
             for (const Row& row : rows)
                 if (row.stratum == static_cast<int>(k)) {
                     ++st.runs;
@@ -203,6 +204,14 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
                     st.attributable_overruns += is_attributable_overrun(row) ? 1 : 0;
                 }
             st.conditional = conditional_estimate(st.overruns, st.runs, conf);
+            const auto source = static_cast<std::size_t>(sources[k]);
+            if (source != k) st.landings_of = strata[source].label;
+            if (st.inert() || k == 0) {
+                st.attributable_conditional = {0, 0, 0, conf, 0, st.runs, "structural zero: no fault of the combination acts here",
+                                               std::nullopt, std::nullopt};
+            } else {
+                st.attributable_conditional = conditional_estimate(st.attributable_overruns, st.runs, conf);
+            }
             s.strata.push_back(st);
         }
     }

@@ -53,6 +53,13 @@ struct StratumSummary {
     long overruns = 0;
     long attributable_overruns = 0;
     ProbabilityEstimate conditional;  ///< P(overrun | this combination)
+    /// P(attributable overrun | this combination): exactly [0, 0] when inert
+    ProbabilityEstimate attributable_conditional;
+    /// "" when its landings were simulated in this configuration; else the stratum they
+    /// are (its faults that act here): "no-fault" when none acts, the stratum then
+    /// inert in this configuration, a structural zero.
+    std::string landings_of;
+    bool inert() const { return landings_of == "no-fault"; }
 };
 
 /// The twins behind the attributable outcomes, and what the simulated ones cost.

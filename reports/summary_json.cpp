@@ -127,7 +127,12 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                                   {"runs", st.runs},
                                   {"overruns", st.overruns},
                                   {"attributable_overruns", st.attributable_overruns},
-                                  {"conditional_overrun", probability_json(st.conditional)}});
+                                  {"conditional_overrun", probability_json(st.conditional)},
+                                  {"conditional_attributable_overrun", probability_json(st.attributable_conditional)},
+                                  {"landings", st.landings_of.empty() ? "simulated"
+                                               : st.inert()           ? "inert in this configuration (no-fault landings)"
+                                                                      : "those of " + st.landings_of +
+                                                                            " (the other faults are inert here)"}});
             cj["strata"] = strata;
         }
         cj["fault_free_stop_distance_m"] = c.fault_free_distance_m;

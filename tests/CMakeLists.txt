@@ -10,6 +10,7 @@ add_executable(isbs_tests
   test_analytic.cpp
   test_attribution.cpp
   test_campaign_errors.cpp
+  test_allocation.cpp
   test_campaigns.cpp
   test_cli_errors.cpp
   test_cli_commands.cpp
