@@ -66,6 +66,9 @@ if(ISBS_WITH_MPI)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equals_single.sh $<TARGET_FILE:isbs>
                    ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/determinism.toml
                    ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/interruptible.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+  add_test(NAME mpi-equals-single-process-runs-allocated-to-a-target
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equals_single.sh $<TARGET_FILE:isbs>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/target-allocation.toml - ${CMAKE_CURRENT_BINARY_DIR}/mpi-target)
 endif()
 
 # fault_trees.xml validates against SCRAM's Open-PSA schema and its top events equal the

@@ -2,7 +2,7 @@
 # `mpirun -np 2` and `-np 3` give the same outputs as one process (outside
 # provenance), at any lane width, and an interrupted MPI campaign resumes to the same bytes.
 # Usage: tests/mpi_equals_single.sh ISBS_EXECUTABLE CAMPAIGN_FILE LONG_CAMPAIGN_FILE WORK_DIR
-# (the long campaign is the one interrupted: it must outlast the first block)
+# (the long campaign is the one interrupted: it must outlast the first block; "-" skips that part)
 set -euo pipefail
 isbs=$1 campaign=$2 long=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
@@ -20,6 +20,7 @@ for np in 2 3; do
   diff <(strip single/summary.json) <(strip np$np/summary.json)
   echo "mpirun -np $np: same runs.csv, junit.xml, cutsets.csv, fault_trees.xml and summary.json as one process"
 done
+[ "$long" != "-" ] || exit 0
 # Interrupt rank 0 once the first block is in the checkpoint, then resume.
 "$isbs" run "$long" --out long >/dev/null 2>&1
 "${mpi[@]}" -np 2 "$isbs" run "$long" --out cut --threads 1 >cut.log 2>&1 &

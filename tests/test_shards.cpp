@@ -57,6 +57,11 @@ TEST_CASE("two and three merged shards equal one process: stratified", "[shards]
     check_merge_equals_single("stratified.toml", 3);
 }
 
+TEST_CASE("two and three merged shards equal one process: stratified with runs allocated to a target", "[shards]") {
+    check_merge_equals_single("target-allocation.toml", 2);
+    check_merge_equals_single("target-allocation.toml", 3);
+}
+
 TEST_CASE("merge refuses a missing, a duplicated and a foreign shard, naming it", "[shards][errors]") {
     const std::string dir = isbs::test::make_temp_dir();
     for (int k = 1; k <= 3; ++k)
