@@ -97,6 +97,20 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
     out << "</table>\n";
 }
 
+/// The runs per configuration: equal per stratum, or allocated to a target.
+std::string runs_text(const Campaign& c) {
+    if (c.allocation == RunAllocation::equal)
+        return std::to_string(c.runs) + (c.mode == CampaignMode::stratified ? " per stratum" : "") + " per configuration";
+    long total = 0;
+    for (const long n : c.stratum_runs) total += n;
+    std::string text = std::to_string(total) + " per configuration, allocated to the strata from their weights for a "
+                       "failure-risk upper bound of " + num(c.target->upper) + " per " +
+                       (c.target->per == CriterionPer::flight_hour ? "flight hour" : "landing") +
+                       " if no attributable event occurs, in";
+    for (const Configuration k : c.target->configurations) text += " " + config_id(k);
+    return text + " (" + std::to_string(c.stratum_runs.front()) + " fault-free, the most)";
+}
+
 void write_campaign(std::ostream& out, const Campaign& c) {
     out << "<h2 id=campaign>Campaign</h2>\n<table>"
         << "<tr><th>file</th><td><code>" << xml_escape(c.file) << "</code> <span class=dim>(hash " << c.file_hash
@@ -104,7 +118,7 @@ void write_campaign(std::ostream& out, const Campaign& c) {
         << c.seed << "</td></tr><tr><th>mode</th><td>" << mode_name(c.mode)
         << (c.mode == CampaignMode::stratified ? ", fault combinations up to order " + std::to_string(c.max_order) : "")
         << (c.mode == CampaignMode::importance ? ", bias " + num(c.bias) : "") << "</td></tr><tr><th>runs</th><td>"
-        << c.runs << (c.mode == CampaignMode::stratified ? " per stratum" : "") << " per configuration</td></tr>"
+        << runs_text(c) << "</td></tr>"
         << "<tr><th>configurations</th><td>";
     for (const auto k : c.configurations) out << config_id(k) << " ";
     out << "</td></tr><tr><th>runway available</th><td>" << num(c.runway_length_m) << " m</td></tr>"
@@ -163,6 +177,32 @@ void write_cut_sets(std::ostream& out, const Campaign& campaign, const CampaignS
         }
         out << "</table>\n";
     }
+}
+
+/// Stratified mode: each fault combination's weight and runs and, per configuration,
+/// its attributable overruns, or where its landings come from when a fault of it is
+/// inert there (a structural zero when none acts).
+void write_strata(std::ostream& out, const CampaignStatistics& s) {
+    if (s.configurations.empty() || s.configurations.front().strata.empty()) return;
+    out << "<h3>Strata (fault combinations)</h3>\n<table><tr><th>stratum</th><th>weight</th>";
+    for (const auto& c : s.configurations) out << "<th>" << config_id(c.configuration) << ": attributable overruns / runs</th>";
+    out << "</tr>";
+    for (std::size_t k = 0; k < s.configurations.front().strata.size(); ++k) {
+        const StratumSummary& first = s.configurations.front().strata[k];
+        out << "<tr><td>" << xml_escape(first.label) << "</td><td class=n>" << num(first.weight) << "</td>";
+        for (const auto& c : s.configurations) {
+            const StratumSummary& st = c.strata[k];
+            out << "<td class=n>" << st.attributable_overruns << " / " << st.runs << " "
+                << (st.inert()                ? "<span class=dim>inert in this configuration: exactly 0</span>"
+                    : !st.landings_of.empty() ? "<span class=dim>(the landings of " + xml_escape(st.landings_of) + ")</span>"
+                                              : interval(st.attributable_conditional))
+                << "</td>";
+        }
+        out << "</tr>";
+    }
+    out << "</table>\n<p class=dim>A fault that breaks a component the configuration lacks is inert there: a stratum "
+           "holding it has the landings of the stratum without it (not simulated again), and a stratum whose faults "
+           "are all inert is the fault-free landing, adding exactly 0 to the failure risk.</p>\n";
 }
 
 void write_statistics(std::ostream& out, const Campaign& campaign, const CampaignStatistics& s) {
@@ -247,6 +287,7 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
                 << "</td><td class=n>" << f.attributable_overruns << "</td><td class=n>"
                 << interval(f.attributable_conditional) << "</td></tr>";
     out << "</table>\n";
+    write_strata(out, s);
     write_cut_sets(out, campaign, s);
     if (!s.comparisons.empty()) {
         out << "<h3>Paired comparison of configurations (common random numbers)</h3>\n<table><tr><th>A</th><th>B</th>"
