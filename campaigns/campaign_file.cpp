@@ -80,13 +80,9 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         c.name.find('\\') != std::string::npos)
         throw InputError(at(context, *t.get("name"), "campaign.name"),
                          "must be non-empty, not '.' or '..', and contain no '/' or '\\' (it names the output folder)");
-    if (const toml::node* node = t.get("allocation")) {
-        const std::string allocation = text(context, *node, "campaign.allocation");
-        if (allocation == "target") c.allocation = RunAllocation::target;
-        else if (allocation != "equal")
-            throw InputError(at(context, *node, "campaign.allocation"),
-                             "unknown allocation '" + allocation + "' (allocations: equal, target)");
-    }
+    if (const toml::node* node = t.get("allocation"))
+        c.allocation = choice<RunAllocation>(context, *node, "campaign.allocation", "allocation", "allocations",
+                              {{"equal", RunAllocation::equal}, {"target", RunAllocation::target}});
     if (c.allocation == RunAllocation::equal)
         c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
     else if (const toml::node* node = t.get("runs"))
@@ -128,15 +124,10 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         c.max_wall_time_s = seconds;
     }
 
-    if (const toml::node* node = t.get("mode")) {
-        const std::string mode = text(context, *node, "campaign.mode");
-        if (mode == "monte-carlo") c.mode = CampaignMode::monte_carlo;
-        else if (mode == "stratified") c.mode = CampaignMode::stratified;
-        else if (mode == "importance") c.mode = CampaignMode::importance;
-        else
-            throw InputError(at(context, *node, "campaign.mode"),
-                             "unknown mode '" + mode + "' (modes: monte-carlo, stratified, importance)");
-    }
+    if (const toml::node* node = t.get("mode"))
+        c.mode = choice<CampaignMode>(context, *node, "campaign.mode", "mode", "modes",
+                        {{"monte-carlo", CampaignMode::monte_carlo}, {"stratified", CampaignMode::stratified},
+                         {"importance", CampaignMode::importance}});
     if (const toml::node* node = t.get("max_order")) {
         if (c.mode != CampaignMode::stratified)
             throw InputError(at(context, *node, "campaign.max_order"), "only for mode = \"stratified\"");
@@ -184,13 +175,9 @@ void read_allocation(const Context& context, const toml::table& t, Campaign& c) 
     goal.upper = number(context, upper, "campaign.target_upper");
     if (!(goal.upper > 0 && goal.upper < 1))
         throw InputError(at(context, upper, "campaign.target_upper"), "a probability bound must lie in (0, 1)");
-    if (const toml::node* node = t.get("target_per")) {
-        const std::string per = text(context, *node, "campaign.target_per");
-        if (per == "flight-hour") goal.per = CriterionPer::flight_hour;
-        else if (per != "landing")
-            throw InputError(at(context, *node, "campaign.target_per"),
-                             "unknown '" + per + "' (target_per: landing, flight-hour)");
-    }
+    if (const toml::node* node = t.get("target_per"))
+        goal.per = choice<CriterionPer>(context, *node, "campaign.target_per", "", "target_per",
+                          {{"landing", CriterionPer::landing}, {"flight-hour", CriterionPer::flight_hour}});
     goal.configurations = c.configurations;
     if (const toml::node* node = t.get("target_configurations")) {
         const toml::array* ids = node->as_array();
@@ -416,10 +403,8 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
                              "stop_distance_{mean,sd,p50,p90,p95,p99,p999,max,min}_m, "
                              "brake_pressure_{mean,sd,p50,p90,p95,p99,p999,max,min}_pa)");
     if (const toml::node* node = t.get("per")) {
-        const std::string per = text(context, *node, prefix + ".per");
-        if (per == "flight-hour") criterion.per = CriterionPer::flight_hour;
-        else if (per != "landing")
-            throw InputError(at(context, *node, prefix + ".per"), "unknown '" + per + "' (per: landing, flight-hour)");
+        criterion.per = choice<CriterionPer>(context, *node, prefix + ".per", "", "per",
+                               {{"landing", CriterionPer::landing}, {"flight-hour", CriterionPer::flight_hour}});
         if (!probability)
             throw InputError(at(context, *node, prefix + ".per"), "only probability metrics are per landing or hour");
     }

@@ -36,6 +36,21 @@ Distribution categorical_distribution(std::vector<std::string> names, std::vecto
 /// The smallest interval holding every value the distribution can take (±inf when unbounded).
 std::pair<double, double> distribution_support(const Distribution& distribution);
 
+/// The node, a string, as one of `names`' values; else "unknown <what> '<text>'
+/// (<what_plural>: a, b, …)".
+template <class Value>
+Value choice(const Context& context, const toml::node& node, const std::string& key, std::string_view what,
+             std::string_view what_plural, std::initializer_list<std::pair<std::string_view, Value>> names) {
+    const std::string given = text(context, node, key);
+    std::string list;
+    for (const auto& [name, value] : names) {
+        if (name == given) return value;
+        list += (list.empty() ? "" : ", ") + std::string(name);
+    }
+    throw InputError(at(context, node, key), "unknown " + std::string(what) + (what.empty() ? "'" : " '") + given +
+                                                 "' (" + std::string(what_plural) + ": " + list + ")");
+}
+
 /// Rejects keys of `table` not in `allowed` ("unknown key ... (allowed: ...)").
 void check_keys(const Context& context, const toml::table& table, const std::string& prefix,
                 std::initializer_list<std::string_view> allowed);
