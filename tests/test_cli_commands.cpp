@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_runner.h"
 #include "parameter_table.h"
 
@@ -140,4 +142,40 @@ TEST_CASE("cli: configs lists the configurations and their parameters", "[cli][f
                              "backup_motor.t_engage = 0.3 s", "central.p_supply = 20700000 Pa", "monitor.p_low = 9e+06 Pa",
                              "motors.p_floor"})
         CHECK_THAT(run.out, Catch::Contains(text));
+}
+
+TEST_CASE("cli: plan prints strata, landings, the zero-event bound and the wall time, and equals the run",
+          "[cli][allocation]") {
+    const std::string file = std::string(ISBS_SOURCE_DIR) + "/tests/campaigns/target-allocation.toml";
+    const auto plan = run_isbs("plan " + file + " --json --threads 1");
+    REQUIRE(plan.exit_code == 0);
+    const nlohmann::json j = nlohmann::json::parse(plan.out);
+    REQUIRE(j["strata"].size() == 11);
+    CHECK(j["strata"][0]["label"] == "no-fault");
+    CHECK(j["strata"][4]["label"] == "backup-motor-fail");
+    CHECK(j["strata"][4]["inert_in"] == nlohmann::json::array({"isbs", "isbs+central"}));
+    CHECK(j["strata"][3]["inert_in"] == nlohmann::json::array({"isbs"}));
+    CHECK(j["strata"][6]["landings_of"]["isbs"] == "pump-shaft-shear");
+    CHECK(j["landings_total"].get<long>() ==
+          j["landings_per_configuration"]["isbs"].get<long>() + j["landings_per_configuration"]["isbs+central"].get<long>());
+    CHECK(j["zero_event_upper_bound"]["per_landing"]["isbs+central"].get<double>() <= 5e-3);
+    CHECK(j["zero_event_upper_bound"]["per_flight_hour"]["isbs+central"].get<double>() ==
+          Approx(j["zero_event_upper_bound"]["per_landing"]["isbs+central"].get<double>() / 2));
+    CHECK(j["estimated_wall_time_s"].get<double>() > 0);
+    CHECK(j["estimate"]["sample_landings"].get<long>() > 0);
+
+    // The run prints the same plan line first, and its summary counts the planned runs.
+    const std::string dir = isbs::test::make_temp_dir();
+    const auto run = run_isbs("run " + file + " --out out --threads 2", dir);
+    REQUIRE(run.exit_code == 0);
+    CHECK_THAT(run.err, Catch::Contains("plan: 11 strata (3 inert in some configuration), " +
+                                        std::to_string(j["landings_total"].get<long>()) + " landings"));
+    const nlohmann::json summary = nlohmann::json::parse(read_text(dir + "/out/summary.json"));
+    long runs = 0;
+    for (const auto& stratum : j["strata"]) runs += stratum["runs"].get<long>();
+    CHECK(summary["configurations"]["isbs"]["runs"].get<long>() == runs);
+
+    const auto missing = run_isbs("plan " + std::string(ISBS_SOURCE_DIR) + "/tests/bad_campaigns/63-target-unreachable.toml");
+    CHECK(missing.exit_code == 2);
+    CHECK_THAT(missing.err, Catch::Contains("campaign.target_upper: unreachable"));
 }
