@@ -340,7 +340,11 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const std::size_t length = context.codec.length();
     const long begin = options.run_begin;
     const long end = options.run_end < 0 ? campaign.runs : options.run_end;
-    const long block = options.block_runs > 0 ? options.block_runs : std::max(64L, (campaign.runs + 9) / 10);
+    // Blocks exist for the stopping rule; without one the whole range is one block, so
+    // the lanes drain (and threads wait) only once, at the end.
+    const long block = options.block_runs > 0        ? options.block_runs
+                       : options.stop_after_block ? std::max(64L, (campaign.runs + 9) / 10)
+                                                  : std::max(1L, end - begin);
     long items_total = 0;
     for (int s = 0; s < layout.strata(); ++s) items_total += layout.runs_within(s, end) - layout.runs_within(s, begin);
     const auto start = std::chrono::steady_clock::now();

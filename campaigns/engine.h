@@ -36,7 +36,9 @@ struct EngineOptions {
     std::function<void(const EngineProgress&)> progress;
     /// Called after each block with the progress units done so far; true stops the campaign there.
     std::function<bool(long runs_done)> stop_after_block;
-    long block_runs = 0;   ///< units per block; 0: about a tenth of the campaign, at least 64
+    /// Units per block; 0: about a tenth of the campaign, at least 64, with a stopping rule,
+    /// else the whole range.
+    long block_runs = 0;
     /// The progress units to do (record_layout.h): [run_begin, run_end) (a shard); run_end
     /// < 0 means campaign.runs. With equal runs per stratum a unit is a run of every stratum.
     long run_begin = 0;

@@ -120,7 +120,7 @@ int run_run(const RunOptions& options) {
         engine.run_end = shard->run_end;
     }
     const auto started = std::chrono::steady_clock::now();
-    engine.stop_after_block = [&](long runs_done) {
+    if (campaign.max_wall_time_s || campaign.target_half_width) engine.stop_after_block = [&](long runs_done) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         if (campaign.max_wall_time_s && elapsed >= *campaign.max_wall_time_s) return true;
         return campaign.target_half_width &&
