@@ -1,6 +1,6 @@
 # The isbs executable: argument parsing, exit codes, terminal output.
 find_package(OpenMP REQUIRED)
-configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
+isbs_version_header(isbs_version ${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h)
 
 add_executable(isbs
   main.cpp
@@ -20,6 +20,7 @@ add_executable(isbs
   progress.cpp
   scenario_options.cpp)
 target_include_directories(isbs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(isbs isbs_version)
 target_link_libraries(isbs PRIVATE isbs::reports isbs::campaigns isbs::faults isbs::core isbs_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json
                       OpenMP::OpenMP_CXX)
 

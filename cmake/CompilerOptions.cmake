@@ -4,8 +4,7 @@ add_library(isbs_compile_options INTERFACE)
 target_compile_options(isbs_compile_options INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow
   -ffp-contract=off
-  $<$<CONFIG:Release>:-O2>)
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "" FORCE)
+  $<$<CONFIG:Release>:-O2>)  # after CMAKE_CXX_FLAGS_RELEASE on the command line: -O2 wins, other flags given stay
 
 option(ISBS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 if(ISBS_SANITIZE)
