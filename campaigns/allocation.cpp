@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <unordered_map>
 
 #include "input_error.h"
+#include "text.h"
 
 namespace isbs {
 namespace {
@@ -89,12 +89,6 @@ std::vector<long> solve(const TargetProblem& problem, const Campaign& campaign) 
     return runs;
 }
 
-std::string number_text(double x) {
-    std::ostringstream out;
-    out << x;
-    return out.str();
-}
-
 }  // namespace
 
 long equal_runs_for_target(const Campaign& campaign, const std::vector<Stratum>& strata) {
@@ -154,8 +148,8 @@ std::vector<long> allocate_runs(const Campaign& campaign, const std::vector<Stra
             throw InputError({campaign.file, 0, "campaign.target_upper"},
                              "unreachable in " + std::string(configuration_info(configuration).id) +
                                  ": the fault combinations beyond max_order = " + std::to_string(campaign.max_order) +
-                                 " alone weigh " + number_text(residual) + " per landing, the target is " +
-                                 number_text(target) + " per landing; raise max_order");
+                                 " alone weigh " + significant_text(residual, 6) + " per landing, the target is " +
+                                 significant_text(target, 6) + " per landing; raise max_order");
         if (problem.strata.empty()) continue;  // no fault acts there: the failure risk is exactly 0
         problem.log_alpha_share = std::log(alpha / (2.0 * static_cast<double>(problem.strata.size())));
         const std::vector<long> needed = solve(problem, campaign);

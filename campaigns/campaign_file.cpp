@@ -4,13 +4,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "allocation.h"
 #include "campaign_toml.h"
 #include "fault_spec.h"
 #include "parameter_table.h"
 #include "runway_conditions.h"
+#include "text.h"
 #include "toml_depth.h"
 
 namespace isbs {
@@ -19,22 +19,11 @@ using namespace campaign_toml;
 
 namespace {
 
-std::string fnv1a_hex(const std::string& bytes) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (const char c : bytes) {
-        hash ^= static_cast<unsigned char>(c);
-        hash *= 0x100000001b3ULL;
-    }
-    static const char* digits = "0123456789abcdef";
-    std::string hex(16, '0');
-    for (int i = 15; i >= 0; --i, hash >>= 4) hex[static_cast<std::size_t>(i)] = digits[hash & 0xF];
-    return hex;
-}
+std::string fnv1a_hex(const std::string& bytes) { return hex16(fnv1a(bytes)); }
 
 std::string range_of(double min, double max, std::string_view unit) {
-    std::ostringstream out;
-    out << "[" << min << ", " << max << "]" << (unit.empty() || unit == "-" ? "" : " " + std::string(unit));
-    return out.str();
+    return "[" + significant_text(min, 6) + ", " + significant_text(max, 6) + "]" +
+           (unit.empty() || unit == "-" ? "" : " " + std::string(unit));
 }
 
 /// The distribution's values must lie in [min, max] (the parameter's allowed range).
@@ -95,12 +84,9 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         const std::string full = std::string("campaign.") + key;
         if (const toml::node* node = t.get(key)) {
             slot = number(context, *node, full);
-            if (!(slot >= min && slot <= max)) {
-                std::ostringstream value;
-                value << slot;
-                throw InputError(at(context, *node, full),
-                                 "value " + value.str() + " out of range: allowed range " + range_of(min, max, ""));
-            }
+            if (!(slot >= min && slot <= max))
+                throw InputError(at(context, *node, full), "value " + significant_text(slot, 6) +
+                                                               " out of range: allowed range " + range_of(min, max, ""));
         }
     };
     required(context, t, "campaign", "runway_length_m");

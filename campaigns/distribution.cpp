@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "atomic_file.h"
+#include "text.h"
 
 namespace isbs {
 namespace {
@@ -83,20 +84,16 @@ double clamp_to_truncation(const Distribution& d, double x) {
 }
 
 /// `x` to 12 significant digits, so a sum such as 0.9700000000000001 reads "0.97".
-std::string rounded_text(double x) {
-    char text[32];
-    const auto end = std::to_chars(text, text + sizeof text, x, std::chars_format::general, 12).ptr;
-    return std::string(text, end);
-}
+std::string rounded_text(double x) { return significant_text(x, 12); }
 
 std::string truncation_text(const Distribution& d) {
-    return (d.lower ? "[" + format_number(*d.lower) : std::string("(-inf")) + ", " +
-           (d.upper ? format_number(*d.upper) + "]" : std::string("inf)"));
+    return (d.lower ? "[" + shortest_text(*d.lower) : std::string("(-inf")) + ", " +
+           (d.upper ? shortest_text(*d.upper) + "]" : std::string("inf)"));
 }
 
 Problem first_non_finite(std::initializer_list<std::pair<std::string_view, double>> named_numbers) {
     for (const auto& [name, x] : named_numbers) {
-        if (!std::isfinite(x)) return std::string(name) + " must be a finite number (it is " + format_number(x) + ")";
+        if (!std::isfinite(x)) return std::string(name) + " must be a finite number (it is " + shortest_text(x) + ")";
     }
     return std::nullopt;
 }
@@ -104,9 +101,9 @@ Problem first_non_finite(std::initializer_list<std::pair<std::string_view, doubl
 Problem range_problem(const Distribution& d) {
     if (auto problem = first_non_finite({{"min", d.min}, {"max", d.max}})) return problem;
     if (d.kind == DistributionKind::loguniform && !(d.min > 0.0)) {
-        return "loguniform min must be positive (it is " + format_number(d.min) + ")";
+        return "loguniform min must be positive (it is " + shortest_text(d.min) + ")";
     }
-    if (!(d.min < d.max)) return "min must be below max (min " + format_number(d.min) + ", max " + format_number(d.max) + ")";
+    if (!(d.min < d.max)) return "min must be below max (min " + shortest_text(d.min) + ", max " + shortest_text(d.max) + ")";
     return std::nullopt;
 }
 
@@ -114,12 +111,12 @@ Problem truncation_problem(const Distribution& d) {
     for (const auto& [name, bound] : {std::pair{"lower", d.lower}, std::pair{"upper", d.upper}}) {
         if (bound && !std::isfinite(*bound)) {
             return std::string("truncation ") + name + " bound must be a finite number (it is " +
-                   format_number(*bound) + ")";
+                   shortest_text(*bound) + ")";
         }
     }
     if (d.lower && d.upper && !(*d.lower < *d.upper)) {
-        return "truncation lower bound must be below upper bound (lower " + format_number(*d.lower) + ", upper " +
-               format_number(*d.upper) + ")";
+        return "truncation lower bound must be below upper bound (lower " + shortest_text(*d.lower) + ", upper " +
+               shortest_text(*d.upper) + ")";
     }
     if (!(probability_mass(standard_interval(d)) >= std::numeric_limits<double>::min())) {
         return "truncation to " + truncation_text(d) + " leaves no probability mass";
@@ -135,7 +132,7 @@ Problem normal_problem(const Distribution& d) {
                                          {is_normal ? "standard deviation" : "sigma", scale}})) {
         return problem;
     }
-    if (!(scale > 0.0)) return "standard deviation must be positive (it is " + format_number(scale) + ")";
+    if (!(scale > 0.0)) return "standard deviation must be positive (it is " + shortest_text(scale) + ")";
     return truncation_problem(d);
 }
 
@@ -151,7 +148,7 @@ Problem categorical_problem(const Distribution& d) {
         if (!seen.insert(name).second) return "category " + name + " is listed twice";
         const std::string weight_name = "weight of " + name;
         if (auto problem = first_non_finite({{weight_name, d.weights[i]}})) return problem;
-        if (d.weights[i] < 0.0) return weight_name + " must not be negative (it is " + format_number(d.weights[i]) + ")";
+        if (d.weights[i] < 0.0) return weight_name + " must not be negative (it is " + shortest_text(d.weights[i]) + ")";
     }
     const double total = std::accumulate(d.weights.begin(), d.weights.end(), 0.0);
     if (!(std::fabs(total - 1.0) <= categorical_sum_tolerance)) {
@@ -219,21 +216,21 @@ std::string describe(const Distribution& distribution) {
     const std::string truncation = d.lower || d.upper ? " on " + truncation_text(d) : "";
     switch (d.kind) {
         case DistributionKind::fixed:
-            return "fixed(" + format_number(d.value) + ")";
+            return "fixed(" + shortest_text(d.value) + ")";
         case DistributionKind::uniform:
-            return "uniform(min " + format_number(d.min) + ", max " + format_number(d.max) + ")";
+            return "uniform(min " + shortest_text(d.min) + ", max " + shortest_text(d.max) + ")";
         case DistributionKind::loguniform:
-            return "loguniform(min " + format_number(d.min) + ", max " + format_number(d.max) + ")";
+            return "loguniform(min " + shortest_text(d.min) + ", max " + shortest_text(d.max) + ")";
         case DistributionKind::normal:
-            return "normal(mean " + format_number(d.mean) + ", sd " + format_number(d.sd) + ")" + truncation;
+            return "normal(mean " + shortest_text(d.mean) + ", sd " + shortest_text(d.sd) + ")" + truncation;
         case DistributionKind::lognormal:
-            return "lognormal(mu " + format_number(d.mu) + ", sigma " + format_number(d.sigma) + ")" + truncation;
+            return "lognormal(mu " + shortest_text(d.mu) + ", sigma " + shortest_text(d.sigma) + ")" + truncation;
         case DistributionKind::categorical:
             break;
     }
     std::string text = "categorical(";
     for (std::size_t i = 0; i < d.names.size() && i < d.weights.size(); ++i) {
-        text += (i == 0 ? "" : ", ") + d.names[i] + " " + format_number(d.weights[i]);
+        text += (i == 0 ? "" : ", ") + d.names[i] + " " + shortest_text(d.weights[i]);
     }
     return text + ")";
 }

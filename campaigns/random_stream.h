@@ -22,18 +22,12 @@
 #include <cstdint>
 #include <string_view>
 
+#include "text.h"
+
 namespace isbs {
 
-/// FNV-1a 64 of the bytes of `name`: h = 14695981039346656037, then for each
-/// byte b, h = (h xor b) · 1099511628211 mod 2^64.
-constexpr std::uint64_t stream_id(std::string_view name) noexcept {
-    std::uint64_t hash = 14695981039346656037ULL;
-    for (const char c : name) {
-        hash ^= static_cast<unsigned char>(c);
-        hash *= 1099511628211ULL;
-    }
-    return hash;
-}
+/// FNV-1a 64 of the bytes of `name` (text.h).
+constexpr std::uint64_t stream_id(std::string_view name) noexcept { return fnv1a(name); }
 
 /// ((word >> 12) + 1/2) · 2^-52, exact in double and strictly inside (0, 1).
 constexpr double open_unit_interval(std::uint64_t word) noexcept {

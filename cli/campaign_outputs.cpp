@@ -11,6 +11,7 @@
 #include "html_report.h"
 #include "runs_csv.h"
 #include "version.h"
+#include "text.h"
 
 namespace isbs::cli {
 
@@ -36,10 +37,10 @@ void print_summary(const Campaign& campaign, const CampaignStatistics& s, const 
     for (const auto& r : s.criteria)
         std::cout << (r.holds ? "PASS " : "FAIL ") << r.criterion->name << " ["
                   << configuration_info(r.configuration).id << "]: " << r.criterion->metric << " = "
-                  << (r.undefined.empty() ? format_number(r.value) : r.undefined)
-                  << (r.bound ? " (bound " + format_number(*r.bound) + ")" : "")
-                  << (r.criterion->max ? " <= " + format_number(*r.criterion->max) : "")
-                  << (r.criterion->min ? " >= " + format_number(*r.criterion->min) : "") << '\n';
+                  << (r.undefined.empty() ? shortest_text(r.value) : r.undefined)
+                  << (r.bound ? " (bound " + shortest_text(*r.bound) + ")" : "")
+                  << (r.criterion->max ? " <= " + shortest_text(*r.criterion->max) : "")
+                  << (r.criterion->min ? " >= " + shortest_text(*r.criterion->min) : "") << '\n';
     std::cout << "campaign " << campaign.name << ": " << (s.all_criteria_hold ? "all criteria hold" : "CRITERIA FAIL")
               << "; report: " << out << "/report.html\n";
 }

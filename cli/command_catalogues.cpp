@@ -9,11 +9,12 @@
 #include "fault_catalogue.h"
 #include "parameter_table.h"
 #include "runway_conditions.h"
+#include "text.h"
 
 namespace isbs::cli {
 namespace {
 
-std::string range(double min, double max) { return "[" + format_number(min) + ", " + format_number(max) + "]"; }
+std::string range(double min, double max) { return "[" + shortest_text(min) + ", " + shortest_text(max) + "]"; }
 
 int run_faults() {
     std::cout << "Faults (SPEC = ID[:key=value[,key=value]][@ONSET_S]; onset in s from touchdown, default 0):\n";
@@ -21,7 +22,7 @@ int run_faults() {
         std::cout << "\n  " << fault.id << (fault.latent ? "  (latent: present from touchdown, no onset)" : "")
                   << "\n      " << fault.doc << '\n';
         for (const auto& s : fault.severities)
-            std::cout << "      " << s.key << " = " << format_number(s.default_value) << "  "
+            std::cout << "      " << s.key << " = " << shortest_text(s.default_value) << "  "
                       << range(s.min_value, s.max_value) << (s.unit == "-" ? "" : " " + std::string(s.unit)) << "  "
                       << s.doc << '\n';
         for (const auto& m : fault.modes)
@@ -33,8 +34,8 @@ int run_faults() {
     }
     std::cout << "\nRunway conditions (--runway; magic-formula B, C, D, E):\n";
     for (const auto& c : runway_conditions())
-        std::cout << "  " << c.name << "  B=" << format_number(c.coefficients.B) << " C=" << format_number(c.coefficients.C)
-                  << " D=" << format_number(c.coefficients.D) << " E=" << format_number(c.coefficients.E) << "  "
+        std::cout << "  " << c.name << "  B=" << shortest_text(c.coefficients.B) << " C=" << shortest_text(c.coefficients.C)
+                  << " D=" << shortest_text(c.coefficients.D) << " E=" << shortest_text(c.coefficients.E) << "  "
                   << c.doc << '\n';
     return 0;
 }
@@ -42,7 +43,7 @@ int run_faults() {
 void print_parameters(std::string_view prefix) {
     for (const auto& info : parameter_table())
         if (info.key.starts_with(prefix))
-            std::cout << "      " << info.key << " = " << format_number(info.default_value)
+            std::cout << "      " << info.key << " = " << shortest_text(info.default_value)
                       << (info.unit == "-" ? "" : " " + std::string(info.unit)) << "  " << info.doc << '\n';
 }
 

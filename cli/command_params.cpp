@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "parameter_table.h"
 #include "scenario_options.h"
+#include "text.h"
 
 namespace isbs::cli {
 namespace {
@@ -22,17 +23,17 @@ int run_params(const ParamsOptions& options) {
     if (options.markdown) {
         std::cout << "| key | unit | " << scenario.name << " | allowed range | meaning |\n|---|---|---|---|---|\n";
         for (const auto& info : parameter_table())
-            std::cout << "| `" << info.key << "` | " << info.unit << " | " << format_number(info.get(scenario.parameters))
-                      << " | [" << format_number(info.min_value) << ", " << format_number(info.max_value) << "] | "
+            std::cout << "| `" << info.key << "` | " << info.unit << " | " << shortest_text(info.get(scenario.parameters))
+                      << " | [" << shortest_text(info.min_value) << ", " << shortest_text(info.max_value) << "] | "
                       << info.doc << " |\n";
         return 0;
     }
     std::cout << std::left << std::setw(36) << "key" << std::setw(18) << "unit" << std::setw(14) << scenario.name
               << std::setw(22) << "allowed range" << "meaning\n";
     for (const auto& info : parameter_table()) {
-        const std::string range = "[" + format_number(info.min_value) + ", " + format_number(info.max_value) + "]";
+        const std::string range = "[" + shortest_text(info.min_value) + ", " + shortest_text(info.max_value) + "]";
         std::cout << std::setw(36) << info.key << std::setw(18) << info.unit << std::setw(14)
-                  << format_number(info.get(scenario.parameters)) << std::setw(22) << range << info.doc << '\n';
+                  << shortest_text(info.get(scenario.parameters)) << std::setw(22) << range << info.doc << '\n';
     }
     return 0;
 }

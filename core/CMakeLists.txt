@@ -24,6 +24,7 @@ add_library(isbs_core
   scenario.cpp
   sizing.cpp
   stop_distance_bound.cpp
+  text.cpp
   toml_depth.cpp
   trace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)

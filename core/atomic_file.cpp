@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <cerrno>
@@ -73,12 +72,6 @@ void sync_rename(const std::string& from, const std::string& to) {
     sync_path(from, "the file");
     if (std::rename(from.c_str(), to.c_str()) != 0) throw io_error("rename into", to);
     sync_path(folder_of(to), "the folder");
-}
-
-std::string format_number(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
 }
 
 }  // namespace isbs

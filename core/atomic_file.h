@@ -33,7 +33,4 @@ void remove_stale_temporaries(const std::string& folder);
 /// Renames `from` over `to` with both flushed to the device (IoError otherwise).
 void sync_rename(const std::string& from, const std::string& to);
 
-/// Shortest decimal text that reads back as the same double (locale-independent).
-std::string format_number(double value);
-
 }  // namespace isbs

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "atomic_file.h"
+#include "text.h"
 
 namespace isbs {
 namespace {
@@ -185,7 +186,7 @@ Parameters default_parameters() {
 
 std::string range_text(const ParameterInfo& info) {
     std::string unit = info.unit == "-" ? "" : " " + std::string(info.unit);
-    return "allowed range [" + format_number(info.min_value) + ", " + format_number(info.max_value) + "]" + unit;
+    return "allowed range [" + shortest_text(info.min_value) + ", " + shortest_text(info.max_value) + "]" + unit;
 }
 
 void set_parameter(Parameters& p, std::string_view key, double value, const InputLocation& where) {
@@ -193,12 +194,12 @@ void set_parameter(Parameters& p, std::string_view key, double value, const Inpu
     if (!std::isfinite(value) || value < info.min_value || value > info.max_value) {
         InputLocation at = where;
         at.key = std::string(key);
-        throw InputError(at, "value " + format_number(value) + " out of range: " + range_text(info));
+        throw InputError(at, "value " + shortest_text(value) + " out of range: " + range_text(info));
     }
     if (info.whole_number && value != std::floor(value)) {
         InputLocation at = where;
         at.key = std::string(key);
-        throw InputError(at, "value " + format_number(value) + " is not a whole number (" + std::string(info.unit) + ")");
+        throw InputError(at, "value " + shortest_text(value) + " is not a whole number (" + std::string(info.unit) + ")");
     }
     info.field(p) = value;
 }

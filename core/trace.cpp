@@ -1,6 +1,7 @@
 #include "trace.h"
 
 #include "atomic_file.h"
+#include "text.h"
 
 namespace isbs {
 
@@ -13,10 +14,10 @@ TraceWriter::TraceWriter(std::ostream& out, const Parameters& plant, long decima
 
 void TraceWriter::write_row(const TickSample& s) {
     const PlantOutputs outputs = plant_outputs(plant_, s.state, s.inputs);
-    out_ << format_number(s.time_s);
-    for (int i = 0; i < kStateSize; ++i) out_ << ',' << format_number(s.state[i]);
-    out_ << ',' << format_number(outputs.slip) << ',' << format_number(outputs.brake_torque_nm) << ','
-         << format_number(outputs.pump_flow_m3ps) << ',' << format_number(s.command.pressure_command_pa) << ','
+    out_ << shortest_text(s.time_s);
+    for (int i = 0; i < kStateSize; ++i) out_ << ',' << shortest_text(s.state[i]);
+    out_ << ',' << shortest_text(outputs.slip) << ',' << shortest_text(outputs.brake_torque_nm) << ','
+         << shortest_text(outputs.pump_flow_m3ps) << ',' << shortest_text(s.command.pressure_command_pa) << ','
          << (s.command.braking ? 1 : 0) << '\n';
 }
 

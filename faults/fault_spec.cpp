@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 #include "input_error.h"
 #include "scenario.h"
+#include "text.h"
 
 namespace isbs {
 namespace {
@@ -29,8 +30,8 @@ void check_range(const InputLocation& where, const FaultInfo& info, std::string_
     if (value >= min && value <= max) return;
     const std::string unit_text = unit.empty() || unit == "-" ? "" : " " + std::string(unit);
     throw fault_error(where, info,
-                      std::string(key) + " = " + format_number(value) + " out of range: allowed range [" +
-                          format_number(min) + ", " + format_number(max) + "]" + unit_text);
+                      std::string(key) + " = " + shortest_text(value) + " out of range: allowed range [" +
+                          shortest_text(min) + ", " + shortest_text(max) + "]" + unit_text);
 }
 
 }  // namespace
@@ -75,7 +76,7 @@ void validate_fault(const FaultSpec& fault, const InputLocation& where) {
     if (info.latent && fault.onset_s != 0.0)
         throw fault_error(where, info, "is latent (present from touchdown) and takes no onset");
     if (!(fault.onset_s >= 0.0 && fault.onset_s <= 1e6))
-        throw fault_error(where, info, "onset " + format_number(fault.onset_s) + " s out of range: allowed range [0, 1e6] s");
+        throw fault_error(where, info, "onset " + shortest_text(fault.onset_s) + " s out of range: allowed range [0, 1e6] s");
     if (fault.mode < 0) return;
     const SensorModeInfo& mode = info.modes[static_cast<std::size_t>(fault.mode)];
     if (mode.value_unit.empty()) {

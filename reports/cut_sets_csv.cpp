@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "configurations.h"
+#include "text.h"
 
 namespace isbs {
 
@@ -12,10 +13,10 @@ void write_cut_sets_csv(std::ostream& out, const CampaignStatistics& statistics)
         for (long k = 0; k < c.cut_sets.cut_set_count; ++k) {
             const CutSet& cut = c.cut_sets.combinations[static_cast<std::size_t>(k)];
             out << configuration_info(c.configuration).id << ',' << k + 1 << ',' << cut.label << ','
-                << format_number(cut.weight) << ',' << cut.trials << ',' << cut.events << ','
-                << format_number(cut.conditional.probability) << ',' << format_number(cut.conditional.ci_low) << ','
-                << format_number(cut.conditional.ci_high) << ',' << format_number(cut.contribution) << ','
-                << format_number(cut.upper_contribution) << ',' << format_number(cut.cumulative_share) << ','
+                << shortest_text(cut.weight) << ',' << cut.trials << ',' << cut.events << ','
+                << shortest_text(cut.conditional.probability) << ',' << shortest_text(cut.conditional.ci_low) << ','
+                << shortest_text(cut.conditional.ci_high) << ',' << shortest_text(cut.contribution) << ','
+                << shortest_text(cut.upper_contribution) << ',' << shortest_text(cut.cumulative_share) << ','
                 << (cut.minimal ? "yes" : "no") << '\n';
         }
 }

@@ -3,6 +3,7 @@
 #include "atomic_file.h"
 #include "configurations.h"
 #include "junit_xml.h"
+#include "text.h"
 
 namespace isbs {
 namespace {
@@ -30,7 +31,7 @@ void write_basic_event(std::ostream& out, const std::string& indent, const std::
                        double probability) {
     out << indent << "<define-basic-event name=\"" << name << "\">\n";
     write_label(out, indent + "  ", label);
-    out << indent << "  <float value=\"" << format_number(probability) << "\"/>\n" << indent << "</define-basic-event>\n";
+    out << indent << "  <float value=\"" << shortest_text(probability) << "\"/>\n" << indent << "</define-basic-event>\n";
 }
 
 /// The faults of a combination, as basic-event references.
@@ -49,11 +50,11 @@ void write_tree(std::ostream& out, const Campaign& campaign, const Configuration
     write_label(out, "    ", config + ": " + kind.meaning);
     out << "    <attributes>";
     write_attribute(out, "configuration", config);
-    write_attribute(out, "top-event", format_number(kind.upper ? cuts.upper : cuts.estimate));
+    write_attribute(out, "top-event", shortest_text(kind.upper ? cuts.upper : cuts.estimate));
     write_attribute(out, "method", cuts.method);
     // Equal to top-event except in monte-carlo mode, where the summary's is the plain k/n.
     write_attribute(out, "summary-failure-overrun",
-                    format_number(kind.upper ? c.failure_overrun.ci_high : c.failure_overrun.probability));
+                    shortest_text(kind.upper ? c.failure_overrun.ci_high : c.failure_overrun.probability));
     out << "</attributes>\n    <define-gate name=\"" << tree << "_top\">\n";
     write_label(out, "      ", "attributable overrun, " + config);
     if (terms == 0 && !unsampled) {
@@ -72,10 +73,10 @@ void write_tree(std::ostream& out, const Campaign& campaign, const Configuration
         out << "    <define-gate name=\"" << gate << "\">\n";
         write_label(out, "      ", cut.label);
         out << "      <attributes>";
-        write_attribute(out, "combination-probability", format_number(cut.weight));
+        write_attribute(out, "combination-probability", shortest_text(cut.weight));
         write_attribute(out, "runs", std::to_string(cut.trials));
         write_attribute(out, "attributable-overruns", std::to_string(cut.events));
-        write_attribute(out, "contribution", format_number(kind.upper ? cut.upper_contribution : cut.contribution));
+        write_attribute(out, "contribution", shortest_text(kind.upper ? cut.upper_contribution : cut.contribution));
         write_attribute(out, "minimal", cut.events == 0 ? "no events" : cut.minimal ? "yes" : "no");
         out << "</attributes>\n      <and>";
         write_fault_events(out, campaign, cut.mask);

@@ -14,6 +14,7 @@
 #include "runs_csv.h"
 #include "svg_plot.h"
 #include "tyre.h"
+#include "text.h"
 
 namespace isbs {
 namespace {
@@ -22,9 +23,7 @@ namespace {
 std::string num(double value, int significant = 4) {
     if (std::isnan(value)) return "–";
     if (std::isinf(value)) return value > 0 ? "∞" : "−∞";
-    char text[48];
-    std::snprintf(text, sizeof text, "%.*g", significant, value);
-    return text;
+    return significant_text(value, significant);
 }
 
 std::string interval(const ProbabilityEstimate& e) {

@@ -2,27 +2,9 @@
 
 #include "atomic_file.h"
 #include "configurations.h"
+#include "text.h"
 
 namespace isbs {
-
-std::string xml_escape(std::string_view text) {
-    std::string escaped;
-    for (const char c : text) {
-        switch (c) {
-            case '&': escaped += "&amp;"; break;
-            case '<': escaped += "&lt;"; break;
-            case '>': escaped += "&gt;"; break;
-            case '"': escaped += "&quot;"; break;
-            case '\'': escaped += "&apos;"; break;
-            case '\t':
-            case '\n':
-            case '\r': escaped += c; break;
-            default:  // other control characters are not allowed in XML 1.0, not even escaped
-                escaped += static_cast<unsigned char>(c) < 0x20 ? std::string("\uFFFD") : std::string(1, c);
-        }
-    }
-    return escaped;
-}
 
 void write_junit_xml(std::ostream& out, const Campaign& campaign, const CampaignStatistics& s) {
     long failures = 0;
@@ -40,10 +22,10 @@ void write_junit_xml(std::ostream& out, const Campaign& campaign, const Campaign
             out << "/>\n";
             continue;
         }
-        std::string message = r.criterion->metric + " = " + (r.undefined.empty() ? format_number(r.value) : r.undefined);
-        if (r.bound) message += " (confidence bound " + format_number(*r.bound) + ")";
-        if (r.criterion->max) message += ", limit max " + format_number(*r.criterion->max);
-        if (r.criterion->min) message += ", limit min " + format_number(*r.criterion->min);
+        std::string message = r.criterion->metric + " = " + (r.undefined.empty() ? shortest_text(r.value) : r.undefined);
+        if (r.bound) message += " (confidence bound " + shortest_text(*r.bound) + ")";
+        if (r.criterion->max) message += ", limit max " + shortest_text(*r.criterion->max);
+        if (r.criterion->min) message += ", limit min " + shortest_text(*r.criterion->min);
         if (r.criterion->per == CriterionPer::flight_hour) message += " per flight hour";
         out << ">\n      <failure type=\"criterion\" message=\"" << xml_escape(message) << "\">" << xml_escape(message)
             << "</failure>\n    </testcase>\n";

@@ -12,7 +12,4 @@ namespace isbs {
 /// Deterministic: no times or hosts, so that it is the same bytes for the same campaign.
 void write_junit_xml(std::ostream& out, const Campaign& campaign, const CampaignStatistics& statistics);
 
-/// Text safe inside XML attributes and elements.
-std::string xml_escape(std::string_view text);
-
 }  // namespace isbs

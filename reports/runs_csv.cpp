@@ -7,11 +7,12 @@
 #include "outcomes.h"
 #include "record_reader.h"
 #include "strata.h"
+#include "text.h"
 
 namespace isbs {
 namespace {
 
-std::string cell(double value) { return std::isnan(value) ? std::string() : format_number(value); }
+std::string cell(double value) { return std::isnan(value) ? std::string() : shortest_text(value); }
 
 void write_row(std::ostream& out, const std::vector<std::string>& cells) {
     for (std::size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << cells[i];
@@ -40,27 +41,27 @@ std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<S
     std::vector<std::string> cells = {
         std::to_string(r.run), strata[static_cast<std::size_t>(r.stratum)].label,
         std::string(configuration_info(campaign.configurations[static_cast<std::size_t>(r.configuration)]).id),
-        format_number(r.weight)};
+        shortest_text(r.weight)};
     for (std::size_t i = 0; i < campaign.inputs.size(); ++i) {
         const CampaignInput& input = campaign.inputs[i];
         cells.push_back(input.is_runway() ? input.distribution.names[static_cast<std::size_t>(r.inputs[i])]
-                                          : format_number(r.inputs[i]));
+                                          : shortest_text(r.inputs[i]));
     }
     for (std::size_t f = 0; f < campaign.faults.size(); ++f) {
         const FaultDraw& draw = r.faults[f];
         const CampaignFault& fault = campaign.faults[f];
         const auto if_present = [&](std::string text) { return draw.present ? text : std::string(); };
         cells.push_back(draw.present ? "1" : "0");
-        cells.push_back(if_present(format_number(draw.onset_s)));
+        cells.push_back(if_present(shortest_text(draw.onset_s)));
         std::size_t severity = 0;
         for (const FaultParameterDraw& parameter : fault.parameters) {
             if (parameter.key == "value") {
                 cells.push_back(if_present(
                     draw.mode >= 0 ? std::string(fault_info(fault.kind).modes[static_cast<std::size_t>(draw.mode)].name)
                                    : std::string()));
-                cells.push_back(if_present(format_number(draw.mode_value)));
+                cells.push_back(if_present(shortest_text(draw.mode_value)));
             } else {
-                cells.push_back(if_present(format_number(draw.severity[severity++])));
+                cells.push_back(if_present(shortest_text(draw.severity[severity++])));
             }
         }
     }

@@ -12,6 +12,8 @@
 #include <tuple>
 #include <utility>
 
+#include "text.h"
+
 namespace isbs {
 namespace {
 
@@ -73,27 +75,6 @@ std::string num(double v) {
     return s == "-0" ? "0" : s;
 }
 
-/// Text for XML content and attribute values: & < > " ' as references, the control
-/// characters XML 1.0 forbids as spaces.
-std::string escape_xml(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&#39;"; break;
-            default: {
-                const bool forbidden = static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r';
-                out += forbidden ? ' ' : c;
-            }
-        }
-    }
-    return out;
-}
-
 /// Whether a byte starts a UTF-8 code point (is not a continuation byte).
 bool starts_code_point(char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }
 
@@ -109,13 +90,13 @@ double text_width(std::string_view text, int font_px) {
 /// The text XML-escaped; when wider than max_px, cut at a code point and ended
 /// with an ellipsis.
 std::string fit_text(std::string_view text, double max_px, int font_px) {
-    if (text_width(text, font_px) <= max_px) return escape_xml(text);
+    if (text_width(text, font_px) <= max_px) return xml_escape(text);
     const double room = std::floor(max_px / (kCharWidthEm * font_px)) - 1.0;  // code points beside the ellipsis
     const std::size_t keep = room > 0.0 ? static_cast<std::size_t>(room) : 0;
     std::size_t end = 0;
     for (std::size_t seen = 0; end < text.size(); ++end)
         if (starts_code_point(text[end]) && seen++ == keep) break;
-    return escape_xml(text.substr(0, end)) + "&#8230;";
+    return xml_escape(text.substr(0, end)) + "&#8230;";
 }
 
 /// 10^k as the double nearest to it (parsed from its decimal form, which rounds
@@ -492,7 +473,7 @@ Path simplified(const Path& path) {
 std::string attr(const char* name, double value) { return std::string(" ") + name + "=\"" + num(value) + "\""; }
 
 std::string attr(const char* name, std::string_view text) {
-    return std::string(" ") + name + "=\"" + escape_xml(text) + "\"";
+    return std::string(" ") + name + "=\"" + xml_escape(text) + "\"";
 }
 
 std::string points_attr(const Path& path) {
@@ -676,7 +657,7 @@ std::string axes_svg(const Frame& f, const PlotOptions& o) {
     for (std::size_t i = 0; i < f.y.major.size(); ++i) {
         const double y = f.y.to_px(f.y.major[i]);
         out += line_element({p.left - kTickLength, y}, {p.left, y}, kAxisColour, kThinStroke);
-        out += text_element({p.left - kTickLength - kTickGap, y + 4.0}, escape_xml(f.y.labels[i]), kTickFont, "end",
+        out += text_element({p.left - kTickLength - kTickGap, y + 4.0}, xml_escape(f.y.labels[i]), kTickFont, "end",
                             kTextColour);
     }
     for (double tick : f.y.minor) {
@@ -686,7 +667,7 @@ std::string axes_svg(const Frame& f, const PlotOptions& o) {
     for (std::size_t i = 0; i < f.x.major.size(); ++i) {
         const double x = f.x.to_px(f.x.major[i]);
         out += line_element({x, p.bottom}, {x, p.bottom + kTickLength}, kAxisColour, kThinStroke);
-        out += text_element({x, p.bottom + kTickLength + kTickGap + kTickFont - 2.0}, escape_xml(f.x.labels[i]),
+        out += text_element({x, p.bottom + kTickLength + kTickGap + kTickFont - 2.0}, xml_escape(f.x.labels[i]),
                             kTickFont, "middle", kTextColour);
     }
     for (double tick : f.x.minor) {
@@ -712,15 +693,6 @@ std::string no_data_svg(const Rect& p) {
                         kMutedColour);
 }
 
-/// FNV-1a, 64 bits, continued from h.
-std::uint64_t fnv1a(std::uint64_t h, std::string_view text) {
-    for (char c : text) {
-        h ^= static_cast<std::uint64_t>(static_cast<unsigned char>(c));
-        h *= 1099511628211ULL;
-    }
-    return h;
-}
-
 /// The <svg> element: the grid under the data, the data clipped to the plot area,
 /// the axes, header and annotations over it. The clipPath's id is a hash of the
 /// content, so that plots inlined in one page never share an id unless identical.
@@ -731,8 +703,8 @@ std::string assemble(const PlotOptions& o, const Frame& f, const std::string& un
         "\" role=\"img\"" + attr("aria-label", o.title.empty() ? "plot" : o.title) + attr("width", f.width) +
         attr("height", f.height) + " style=\"max-width:100%;height:auto\" font-family=\"system-ui, sans-serif\">";
     const std::string clip = rect_element(f.plot.grown(kClipSlack), "#ffffff");
-    std::uint64_t hash = 14695981039346656037ULL;
-    for (const std::string* part : {&open, &clip, &under, &data, &over}) hash = fnv1a(hash, *part);
+    std::uint64_t hash = kFnvOffsetBasis;
+    for (const std::string* part : {&open, &clip, &under, &data, &over}) hash = fnv1a(*part, hash);
     std::array<char, 17> hex{};
     const std::string id =
         "isbs-plot-" + std::string(hex.data(), std::to_chars(hex.data(), hex.data() + hex.size(), hash, 16).ptr);
@@ -910,7 +882,7 @@ std::string marker_label_svg(const Frame& f, double x, const std::string& label)
 /// A category's label under its slot; shortened ones carry the full name as a tooltip.
 std::string category_label_svg(const std::string& name, double centre, double slot, const Frame& f) {
     const std::string shown = fit_text(name, slot - 4.0, kTickFont);
-    const std::string full = escape_xml(name);
+    const std::string full = xml_escape(name);
     const std::string tooltip = shown == full ? "" : "<title>" + full + "</title>";
     return text_element({centre, f.plot.bottom + kTickLength + kTickGap + kTickFont - 2.0}, tooltip + shown, kTickFont,
                         "middle", kTextColour);

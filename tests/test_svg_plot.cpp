@@ -345,7 +345,7 @@ TEST_CASE("Texts are escaped for XML", "[svg_plot]") {
     CHECK(svg.find(">x &lt;m&gt;</text>") != std::string::npos);
     CHECK(svg.find(">y &amp; z</text>") != std::string::npos);
     CHECK(svg.find(">&lt;script&gt;</text>") != std::string::npos);
-    CHECK(svg.find(">s2 </text>") != std::string::npos);  // a control character becomes a space
+    CHECK(svg.find(">s2\uFFFD</text>") != std::string::npos);  // a control character XML forbids becomes U+FFFD
     const std::string bars = isbs::bar_chart(options(), {"x&y"}, {{"g", {}, {1}}});
     check_plot(bars);
     CHECK(bars.find(">x&amp;y</text>") != std::string::npos);
