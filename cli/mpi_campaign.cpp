@@ -102,7 +102,7 @@ void work_blocks(const Campaign& campaign, const std::string& scratch_dir, int t
 EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const std::atomic<bool>* interrupt) {
     const auto start = std::chrono::steady_clock::now();
     const RecordChecker checker(campaign);
-    const std::size_t length = checker.codec().length();
+    const std::size_t record_length = checker.codec().length();
     std::vector<std::pair<long, long>> blocks;
     for (long begin = 0; begin < campaign.runs; begin += kBlockRuns) {
         const long end = std::min(begin + kBlockRuns, campaign.runs);
@@ -130,14 +130,14 @@ EngineResult coordinate(const Campaign& campaign, Checkpoint& checkpoint, const 
             long range[2];
             MPI_Recv(range, 2, MPI_LONG, worker, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
             std::size_t doubles = 0;
-            const auto ranges = block_slots(checker.layout(), range[0], range[1], doubles, length);
+            const auto ranges = block_slots(checker.layout(), range[0], range[1], doubles, record_length);
             std::vector<double> records(doubles);
             MPI_Recv(records.data(), static_cast<int>(records.size()), MPI_DOUBLE, worker, kTagResult, MPI_COMM_WORLD,
                      MPI_STATUS_IGNORE);
             std::size_t at = 0;
             for (const auto& [first, count] : ranges) {
-                checkpoint.write(first, std::span(records).subspan(at, count * length));
-                at += count * length;
+                checkpoint.write(first, std::span(records).subspan(at, count * record_length));
+                at += count * record_length;
             }
             continue;
         }

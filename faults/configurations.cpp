@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "enum_table.h"
 #include "input_error.h"
 
 namespace isbs {
@@ -18,6 +19,9 @@ constexpr std::array kConfigurations = {
                       "a selector valve connects the central hydraulic source central.t_switch after the monitor trips",
                       "central."},
 };
+
+static_assert(indexed_by_kind(kConfigurations), "kConfigurations[i] must describe Configuration i (configuration_info indexes it)");
+static_assert(kConfigurations.size() == static_cast<std::size_t>(Configuration::central) + 1, "a configuration lacks its entry");
 
 }  // namespace
 

@@ -3,6 +3,8 @@
 #include <array>
 #include <string>
 
+#include "enum_table.h"
+
 namespace isbs {
 namespace {
 
@@ -16,14 +18,14 @@ constexpr std::array<SeverityInfo, 1> kRelief = {
     SeverityInfo{"k_stuck", "m^3/(s*Pa)", 1e-12, 0.0, 1e-8, "extra flow to tank K_stuck p_s"}};
 
 constexpr std::array<SensorModeInfo, 4> kWheelModes = {
-    SensorModeInfo{"bias", "rad/s", -1000, 1000, "w_m = w + value"},
-    SensorModeInfo{"scale", "-", -1, 10, "w_m = w (1 + value)"},
-    SensorModeInfo{"stuck", "", 0, 0, "w_m holds the last value read before the onset"},
-    SensorModeInfo{"dropout", "", 0, 0, "w_m reads 0"},
+    SensorModeInfo{SensorMode::bias, "bias", "rad/s", -1000, 1000, "w_m = w + value"},
+    SensorModeInfo{SensorMode::scale, "scale", "-", -1, 10, "w_m = w (1 + value)"},
+    SensorModeInfo{SensorMode::stuck, "stuck", "", 0, 0, "w_m holds the last value read before the onset"},
+    SensorModeInfo{SensorMode::dropout, "dropout", "", 0, 0, "w_m reads 0"},
 };
 constexpr std::array<SensorModeInfo, 2> kGroundModes = {
-    SensorModeInfo{"bias", "m/s", -100, 100, "v_m = v + value"},
-    SensorModeInfo{"scale", "-", -1, 10, "v_m = v (1 + value)"},
+    SensorModeInfo{SensorMode::bias, "bias", "m/s", -100, 100, "v_m = v + value"},
+    SensorModeInfo{SensorMode::scale, "scale", "-", -1, 10, "v_m = v (1 + value)"},
 };
 
 constexpr std::array kCatalogue = {
@@ -49,6 +51,7 @@ constexpr std::array kCatalogue = {
               Configuration::backup_motor},
 };
 
+static_assert(indexed_by_kind(kCatalogue), "kCatalogue[i] must describe FaultKind i (fault_info indexes it)");
 static_assert(kCatalogue.size() == static_cast<std::size_t>(FaultKind::backup_motor_fail) + 1);
 
 }  // namespace

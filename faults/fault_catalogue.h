@@ -33,8 +33,13 @@ struct SeverityInfo {
     std::string_view doc;
 };
 
+/// How a faulty sensor reads (FAULTS.md §1): reading + value, reading · (1 + value),
+/// the last reading before the onset, or 0.
+enum class SensorMode { bias, scale, stuck, dropout };
+
 /// A sensor-fault mode; `value_unit` empty when the mode takes no value.
 struct SensorModeInfo {
+    SensorMode mode;
     std::string_view name;
     std::string_view value_unit;
     double min_value;

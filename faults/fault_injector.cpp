@@ -31,11 +31,13 @@ double FaultInjector::corrupt(ActiveFault& fault, long tick, double reading) con
         return reading;
     }
     if (tick == 0) fault.stuck_reading = reading;
-    const std::string_view mode = fault.spec->info().modes[static_cast<std::size_t>(fault.spec->mode)].name;
-    if (mode == "bias") return reading + fault.spec->mode_value;
-    if (mode == "scale") return reading * (1.0 + fault.spec->mode_value);
-    if (mode == "stuck") return fault.stuck_reading;
-    return 0.0;  // dropout
+    switch (fault.spec->info().modes[static_cast<std::size_t>(fault.spec->mode)].mode) {
+        case SensorMode::bias: return reading + fault.spec->mode_value;
+        case SensorMode::scale: return reading * (1.0 + fault.spec->mode_value);
+        case SensorMode::stuck: return fault.stuck_reading;
+        case SensorMode::dropout: return 0.0;
+    }
+    return reading;  // unreachable: every mode is handled above (-Wswitch names a new one)
 }
 
 SensedSignals FaultInjector::sense(long tick, double, const State& y) {
@@ -61,7 +63,12 @@ void FaultInjector::modify(long tick, double time_s, const State& y, const Sense
             case FaultKind::servo_leakage: modifiers.pilot_leak_factor *= fault.spec->severity[0]; break;
             case FaultKind::relief_stuck_open: modifiers.extra_supply_leak_m3pspa += fault.spec->severity[0]; break;
             case FaultKind::shutoff_stuck_closed: modifiers.servo_supply_blocked = true; break;
-            default: break;  // latent faults act on the plant's parameters; the rest below
+            case FaultKind::pump_wear:
+            case FaultKind::accumulator_precharge_loss: break;  // latent: on the plant's parameters (run.cpp)
+            case FaultKind::wheel_speed_sensor:
+            case FaultKind::ground_speed_sensor: break;         // on the readings (sense)
+            case FaultKind::central_hydraulic_loss:
+            case FaultKind::backup_motor_fail: break;           // on the backup source, below
         }
     }
 
