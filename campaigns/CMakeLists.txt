@@ -8,6 +8,7 @@ add_library(isbs_campaigns
   checkpoint.cpp
   distribution.cpp
   engine.cpp
+  metric.cpp
   outcomes.cpp
   record_layout.cpp
   record_reader.cpp

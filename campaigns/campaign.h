@@ -10,6 +10,7 @@
 #include "configurations.h"
 #include "distribution.h"
 #include "fault_catalogue.h"
+#include "metric.h"
 #include "scenario.h"
 
 namespace isbs {
@@ -57,7 +58,7 @@ struct CampaignFault {
 
 struct Criterion {
     std::string name;
-    std::string metric;
+    Metric metric;
     CriterionPer per = CriterionPer::landing;
     std::optional<double> max;
     std::optional<double> min;

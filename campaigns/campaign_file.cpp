@@ -349,29 +349,6 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
     c.faults.push_back(std::move(fault));
 }
 
-constexpr std::string_view kProbabilityMetrics[] = {"overrun_probability", "failure_overrun_probability",
-                                                    "overrun_with_faults_probability",
-                                                    "performance_overrun_probability"};
-
-bool is_probability_metric(std::string_view metric) {
-    return std::find(std::begin(kProbabilityMetrics), std::end(kProbabilityMetrics), metric) !=
-           std::end(kProbabilityMetrics);
-}
-
-/// The statistic metrics: <quantity>_<stat>_<unit>.
-bool is_statistic_metric(std::string_view metric) {
-    for (const std::string_view quantity : {"stop_distance_", "brake_pressure_"}) {
-        if (!metric.starts_with(quantity)) continue;
-        const std::string_view unit = quantity == "stop_distance_" ? "_m" : "_pa";
-        if (!metric.ends_with(unit)) return false;
-        const std::string_view stat =
-            metric.substr(quantity.size(), metric.size() - quantity.size() - unit.size());
-        for (const std::string_view s : {"mean", "sd", "p50", "p90", "p95", "p99", "p999", "max", "min"})
-            if (stat == s) return true;
-    }
-    return false;
-}
-
 void read_criterion(const Context& context, const toml::table& t, std::size_t index, Campaign& c) {
     const std::string prefix = "criteria[" + std::to_string(index + 1) + "]";
     check_keys(context, t, prefix, {"name", "metric", "per", "max", "min", "confidence", "stratum", "configuration"});
@@ -379,15 +356,13 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
     criterion.line = static_cast<int>(t.source().begin.line);
     criterion.name = text(context, required(context, t, prefix, "name"), prefix + ".name");
     const toml::node& metric = required(context, t, prefix, "metric");
-    criterion.metric = text(context, metric, prefix + ".metric");
-    const bool probability = is_probability_metric(criterion.metric);
-    if (!probability && !is_statistic_metric(criterion.metric) && criterion.metric != "numerical_failures")
+    const std::string metric_name = text(context, metric, prefix + ".metric");
+    const std::optional<Metric> parsed = parse_metric(metric_name);
+    if (!parsed)
         throw InputError(at(context, metric, prefix + ".metric"),
-                         "unknown metric '" + criterion.metric +
-                             "' (metrics: overrun_probability, failure_overrun_probability, "
-                             "overrun_with_faults_probability, performance_overrun_probability, numerical_failures, "
-                             "stop_distance_{mean,sd,p50,p90,p95,p99,p999,max,min}_m, "
-                             "brake_pressure_{mean,sd,p50,p90,p95,p99,p999,max,min}_pa)");
+                         "unknown metric '" + metric_name + "' (metrics: " + metric_names() + ")");
+    criterion.metric = *parsed;
+    const bool probability = criterion.metric.is_probability();
     if (const toml::node* node = t.get("per")) {
         criterion.per = choice<CriterionPer>(context, *node, prefix + ".per", "", "per",
                                {{"landing", CriterionPer::landing}, {"flight-hour", CriterionPer::flight_hour}});
@@ -423,9 +398,9 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
             throw InputError(at(context, *node, prefix + ".stratum"), "unknown stratum '" + criterion.stratum +
                                                                           "' (strata: all, no-fault)");
         // Only the distributions and P(overrun) are taken over a selection of runs.
-        if (probability ? criterion.metric != "overrun_probability" : !is_statistic_metric(criterion.metric))
+        if (!criterion.metric.takes_stratum())
             throw InputError(at(context, *node, prefix + ".stratum"),
-                             criterion.metric + " takes no stratum (stratum applies to overrun_probability and the "
+                             criterion.metric.name + " takes no stratum (stratum applies to overrun_probability and the "
                                                 "stop_distance_* and brake_pressure_* statistics)");
         if (criterion.stratum == "no-fault")
             for (std::size_t f = 0; f < c.faults.size(); ++f)

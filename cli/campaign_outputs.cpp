@@ -36,7 +36,7 @@ void print_summary(const Campaign& campaign, const CampaignStatistics& s, const 
                   << c.stop_distance_m.p99 << " m, " << c.numerical_failures << " numerical failures\n";
     for (const auto& r : s.criteria)
         std::cout << (r.holds ? "PASS " : "FAIL ") << r.criterion->name << " ["
-                  << configuration_info(r.configuration).id << "]: " << r.criterion->metric << " = "
+                  << configuration_info(r.configuration).id << "]: " << r.criterion->metric.name << " = "
                   << (r.undefined.empty() ? shortest_text(r.value) : r.undefined)
                   << (r.bound ? " (bound " + shortest_text(*r.bound) + ")" : "")
                   << (r.criterion->max ? " <= " + shortest_text(*r.criterion->max) : "")

@@ -59,32 +59,46 @@ DistributionSummary summarise(std::vector<Value> values, bool equal_weights) {
     return s;
 }
 
-double metric_statistic(const DistributionSummary& s, std::string_view stat) {
-    if (stat == "mean") return s.mean;
-    if (stat == "sd") return s.sd;
-    if (stat == "p50") return s.p50;
-    if (stat == "p90") return s.p90;
-    if (stat == "p95") return s.p95;
-    if (stat == "p99") return s.p99;
-    if (stat == "p999") return s.p999;
-    if (stat == "min") return s.min;
-    return s.max;
+double metric_statistic(const DistributionSummary& s, MetricStatistic statistic) {
+    switch (statistic) {
+        case MetricStatistic::mean: return s.mean;
+        case MetricStatistic::sd: return s.sd;
+        case MetricStatistic::p50: return s.p50;
+        case MetricStatistic::p90: return s.p90;
+        case MetricStatistic::p95: return s.p95;
+        case MetricStatistic::p99: return s.p99;
+        case MetricStatistic::p999: return s.p999;
+        case MetricStatistic::max: return s.max;
+        case MetricStatistic::min: return s.min;
+    }
+    return std::nan("");  // unreachable: every statistic is handled above
+}
+
+/// The runs' scope of a probability metric, and the event it counts.
+CombinationScope metric_scope(const Campaign& campaign, MetricQuantity quantity, bool no_fault,
+                              Configuration configuration) {
+    switch (quantity) {
+        case MetricQuantity::failure_overrun_probability: return acting_combinations(campaign, configuration);
+        case MetricQuantity::overrun_with_faults_probability: return faulty_combinations();
+        case MetricQuantity::performance_overrun_probability: return no_fault_combination();
+        case MetricQuantity::overrun_probability: return no_fault ? no_fault_combination() : every_combination();
+        case MetricQuantity::numerical_failures:
+        case MetricQuantity::stop_distance:
+        case MetricQuantity::brake_pressure: break;
+    }
+    return every_combination();  // not a probability: no scope
 }
 
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
                          const ConfigurationStatistics& stats,
                          const Criterion& criterion) {
     CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true, ""};
-    const std::string& m = criterion.metric;
+    const Metric& m = criterion.metric;
     const bool no_fault = criterion.stratum == "no-fault";
     const double per = criterion.per == CriterionPer::flight_hour ? 1.0 / campaign.flight_hours : 1.0;
-    if (m.ends_with("_probability")) {
-        const Configuration configuration = stats.configuration;
-        const bool failure = m == "failure_overrun_probability";
-        const CombinationScope scope = failure                                   ? acting_combinations(campaign, configuration)
-                                       : m == "overrun_with_faults_probability" ? faulty_combinations()
-                                       : m == "performance_overrun_probability" || no_fault ? no_fault_combination()
-                                                                                            : every_combination();
+    if (m.is_probability()) {
+        const bool failure = m.quantity == MetricQuantity::failure_overrun_probability;
+        const CombinationScope scope = metric_scope(campaign, m.quantity, no_fault, stats.configuration);
         const ProbabilityEstimate e =
             event_probability(campaign, strata, rows, criterion.confidence,
                               failure ? RowPredicate(is_attributable_overrun) : RowPredicate(is_overrun_row), scope);
@@ -95,17 +109,14 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
         result.bound = criterion.max ? e.ci_high * per : e.ci_low * per;
         return result;
     }
-    if (m == "numerical_failures") {
+    if (m.quantity == MetricQuantity::numerical_failures) {
         result.value = static_cast<double>(stats.numerical_failures);
     } else {
-        const bool distance = m.starts_with("stop_distance_");
-        const std::string_view prefix = distance ? "stop_distance_" : "brake_pressure_";
-        const std::string_view stat =
-            std::string_view(m).substr(prefix.size(), m.size() - prefix.size() - (distance ? 2 : 3));
+        const bool distance = m.quantity == MetricQuantity::stop_distance;
         const DistributionSummary& s = distance ? (no_fault ? stats.no_fault_stop_distance_m : stats.stop_distance_m)
                                                 : (no_fault ? stats.no_fault_brake_pressure_median_pa
                                                             : stats.brake_pressure_median_pa);
-        result.value = metric_statistic(s, stat);
+        result.value = metric_statistic(s, *m.statistic);
         // A statistic over no run, or one the runs cannot define, fails: it never passes as 0.
         if (s.n == 0) result.undefined = "no runs in " + (no_fault ? std::string("stratum no-fault") : "the campaign");
         else if (std::isnan(result.value)) result.undefined = "undefined over " + std::to_string(s.n) + " run(s)";

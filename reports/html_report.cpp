@@ -87,7 +87,7 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
         if (r.criterion->min) limit += (limit.empty() ? "" : ", ") + std::string("≥ ") + num(*r.criterion->min);
         if (r.criterion->per == CriterionPer::flight_hour) limit += " per flight hour";
         out << "<tr><td>" << xml_escape(r.criterion->name) << "</td><td>" << config_id(r.configuration) << "</td><td><code>"
-            << r.criterion->metric << "</code>" << (r.criterion->stratum.empty() ? "" : " (" + r.criterion->stratum + ")")
+            << r.criterion->metric.name << "</code>" << (r.criterion->stratum.empty() ? "" : " (" + r.criterion->stratum + ")")
             << "</td><td class=n>" << (r.undefined.empty() ? num(r.value) : xml_escape(r.undefined))
             << "</td><td class=n>" << (r.bound ? num(*r.bound) : "–")
             << "</td><td>" << limit << "</td><td>" << (r.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>")

@@ -22,7 +22,7 @@ void write_junit_xml(std::ostream& out, const Campaign& campaign, const Campaign
             out << "/>\n";
             continue;
         }
-        std::string message = r.criterion->metric + " = " + (r.undefined.empty() ? shortest_text(r.value) : r.undefined);
+        std::string message = r.criterion->metric.name + " = " + (r.undefined.empty() ? shortest_text(r.value) : r.undefined);
         if (r.bound) message += " (confidence bound " + shortest_text(*r.bound) + ")";
         if (r.criterion->max) message += ", limit max " + shortest_text(*r.criterion->max);
         if (r.criterion->min) message += ", limit min " + shortest_text(*r.criterion->min);

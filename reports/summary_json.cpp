@@ -185,7 +185,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
     Json criteria = Json::array();
     for (const CriterionResult& r : s.criteria) {
         Json cj{{"name", r.criterion->name},
-                {"metric", r.criterion->metric},
+                {"metric", r.criterion->metric.name},
                 {"configuration", id(r.configuration)},
                 {"per", r.criterion->per == CriterionPer::flight_hour ? "flight-hour" : "landing"},
                 {"value", r.value}};
