@@ -268,9 +268,15 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoin
 }
 
 double overrun_half_width(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
-    const CampaignStatistics s = campaign_statistics(campaign, checkpoint, runs_done);
+    // Only the overrun interval (the same estimator as ConfigurationStatistics::overrun),
+    // not the whole statistics: the stopping rule asks this after every block.
+    const std::vector<Stratum> strata = campaign_strata(campaign);
     double widest = 0.0;
-    for (const auto& c : s.configurations) widest = std::max(widest, 0.5 * (c.overrun.ci_high - c.overrun.ci_low));
+    for (const Rows& rows : read_rows(campaign, checkpoint, runs_done)) {
+        const ProbabilityEstimate overrun =
+            event_probability(campaign, strata, rows, campaign.confidence, is_overrun_row, every_combination());
+        widest = std::max(widest, 0.5 * (overrun.ci_high - overrun.ci_low));
+    }
     return widest;
 }
 
