@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/CompilerOptions.cmake)
 include(cmake/Version.cmake)
 
@@ -22,6 +23,7 @@ add_subdirectory(faults)
 add_subdirectory(campaigns)
 add_subdirectory(reports)
 add_subdirectory(cli)
+include(cmake/Install.cmake)
 
 option(ISBS_BUILD_TESTS "Build the test suite" ON)
 option(ISBS_BUILD_BENCH "Build the Google Benchmark programs" ON)

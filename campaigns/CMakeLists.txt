@@ -17,7 +17,7 @@ add_library(isbs_campaigns
   shard.cpp
   strata.cpp)
 add_library(isbs::campaigns ALIAS isbs_campaigns)
-target_include_directories(isbs_campaigns PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isbs_campaigns PUBLIC isbs::faults isbs_compile_options tomlplusplus::tomlplusplus
+target_include_directories(isbs_campaigns PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)
+target_link_libraries(isbs_campaigns PUBLIC isbs::faults $<BUILD_INTERFACE:isbs_compile_options> tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json
                       PRIVATE OpenMP::OpenMP_CXX)

@@ -29,8 +29,11 @@ add_library(isbs_core
   trace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 add_library(isbs::core ALIAS isbs_core)
-target_include_directories(isbs_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isbs_core PUBLIC Eigen3::Eigen isbs_compile_options PRIVATE tomlplusplus::tomlplusplus)
+target_include_directories(isbs_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)
+target_link_libraries(isbs_core PUBLIC Eigen3::Eigen $<BUILD_INTERFACE:isbs_compile_options> PRIVATE tomlplusplus::tomlplusplus)
+# What a consumer of the installed package needs to compile the headers' templates alike.
+target_compile_features(isbs_core PUBLIC cxx_std_20)
+target_compile_options(isbs_core INTERFACE $<INSTALL_INTERFACE:-ffp-contract=off>)
 
 # The lane kernels (lane_kernel.cpp), one object library per SIMD width, each compiled
 # with its instruction set and reached only through the runtime check of batch_landing.cpp.

@@ -9,5 +9,5 @@ add_library(isbs_faults
   runway_conditions.cpp
   supply_monitor.cpp)
 add_library(isbs::faults ALIAS isbs_faults)
-target_include_directories(isbs_faults PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isbs_faults PUBLIC isbs::core isbs_compile_options)
+target_include_directories(isbs_faults PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)
+target_link_libraries(isbs_faults PUBLIC isbs::core $<BUILD_INTERFACE:isbs_compile_options>)

@@ -15,5 +15,5 @@ add_library(isbs_reports
   svg_plot.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)
-target_include_directories(isbs_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(isbs_reports PUBLIC isbs::campaigns nlohmann_json::nlohmann_json isbs_compile_options)
+target_include_directories(isbs_reports PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)
+target_link_libraries(isbs_reports PUBLIC isbs::campaigns nlohmann_json::nlohmann_json $<BUILD_INTERFACE:isbs_compile_options>)

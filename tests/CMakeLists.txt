@@ -91,3 +91,8 @@ endforeach()
 add_test(NAME lane-kernels-are-self-contained
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_lane_kernels.sh
                  2 $<TARGET_OBJECTS:isbs_lanes_w2> 4 $<TARGET_OBJECTS:isbs_lanes_w4> 8 $<TARGET_OBJECTS:isbs_lanes_w8>)
+
+# The installed package: a project outside isbs builds against it with find_package(isbs).
+add_test(NAME installed-package-builds-a-consumer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_builds.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/consumer)
