@@ -62,6 +62,31 @@ const toml::node& required(const Context& context, const toml::table& table, con
                      "missing (required)");
 }
 
+/// A non-empty array of distinct configuration ids, each among `allowed` when given.
+std::vector<Configuration> configuration_ids(const Context& context, const toml::node& node, const std::string& key,
+                                             const std::vector<Configuration>* allowed) {
+    const toml::array* ids = node.as_array();
+    if (!ids || ids->empty())
+        throw InputError(at(context, node, key), "expected a non-empty array of configuration ids " +
+                                                     (allowed ? std::string("among campaign.configurations")
+                                                              : "(" + configuration_list() + ")"));
+    std::vector<Configuration> kinds;
+    for (const toml::node& id : *ids) {
+        const InputLocation where = at(context, id, key);
+        try {
+            const Configuration kind = require_configuration(text(context, id, key), "");
+            if (allowed && std::find(allowed->begin(), allowed->end(), kind) == allowed->end())
+                throw InputError(where, "not among campaign.configurations");
+            if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end())
+                throw InputError(where, "configuration listed twice");
+            kinds.push_back(kind);
+        } catch (const InputError& error) {
+            throw InputError(where, error.message());
+        }
+    }
+    return kinds;
+}
+
 void read_campaign_table(const Context& context, const toml::table& t, Campaign& c) {
     c.name = text(context, required(context, t, "campaign", "name"), "campaign.name");
     // It names the output folder out/<name>: never a path of its own.
@@ -124,24 +149,8 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
             throw InputError(at(context, *node, std::string("campaign.") + key), "only for mode = \"importance\"");
 
     c.configurations = {Configuration::isbs};
-    if (const toml::node* node = t.get("configurations")) {
-        const toml::array* ids = node->as_array();
-        if (!ids || ids->empty())
-            throw InputError(at(context, *node, "campaign.configurations"),
-                             "expected a non-empty array of configuration ids (" + configuration_list() + ")");
-        c.configurations.clear();
-        for (const toml::node& id : *ids) {
-            const InputLocation where = at(context, id, "campaign.configurations");
-            try {
-                const Configuration kind = require_configuration(text(context, id, "campaign.configurations"), "");
-                if (std::find(c.configurations.begin(), c.configurations.end(), kind) != c.configurations.end())
-                    throw InputError(where, "configuration listed twice");
-                c.configurations.push_back(kind);
-            } catch (const InputError& error) {
-                throw InputError(where, error.message());
-            }
-        }
-    }
+    if (const toml::node* node = t.get("configurations"))
+        c.configurations = configuration_ids(context, *node, "campaign.configurations", nullptr);
 }
 
 /// The keys of allocation = "target" (stratified mode only), after the mode and configurations.
@@ -165,26 +174,8 @@ void read_allocation(const Context& context, const toml::table& t, Campaign& c) 
         goal.per = choice<CriterionPer>(context, *node, "campaign.target_per", "", "target_per",
                           {{"landing", CriterionPer::landing}, {"flight-hour", CriterionPer::flight_hour}});
     goal.configurations = c.configurations;
-    if (const toml::node* node = t.get("target_configurations")) {
-        const toml::array* ids = node->as_array();
-        if (!ids || ids->empty())
-            throw InputError(at(context, *node, "campaign.target_configurations"),
-                             "expected a non-empty array of configuration ids among campaign.configurations");
-        goal.configurations.clear();
-        for (const toml::node& id : *ids) {
-            const InputLocation where = at(context, id, "campaign.target_configurations");
-            try {
-                const Configuration kind = require_configuration(text(context, id, "campaign.target_configurations"), "");
-                if (std::find(c.configurations.begin(), c.configurations.end(), kind) == c.configurations.end())
-                    throw InputError(where, "not among campaign.configurations");
-                if (std::find(goal.configurations.begin(), goal.configurations.end(), kind) != goal.configurations.end())
-                    throw InputError(where, "configuration listed twice");
-                goal.configurations.push_back(kind);
-            } catch (const InputError& error) {
-                throw InputError(where, error.message());
-            }
-        }
-    }
+    if (const toml::node* node = t.get("target_configurations"))
+        goal.configurations = configuration_ids(context, *node, "campaign.target_configurations", &c.configurations);
     c.target = goal;
     if (const toml::node* node = t.get("min_runs")) c.min_runs = integer(context, *node, "campaign.min_runs", 1, 100000000);
     if (const toml::node* node = t.get("max_runs")) c.max_runs = integer(context, *node, "campaign.max_runs", 1, 100000000);

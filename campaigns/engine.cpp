@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <exception>
 #include <functional>
@@ -252,8 +253,8 @@ private:
             const long i = work_.next.fetch_add(1);
             if (i >= block_items) return -1;
             const auto [stratum, run] = work_.item(i);
-            int simulated = 0;
-            for (int c = 0; c < configurations_; ++c) simulated += work_.simulated(stratum, run, c) ? 1 : 0;
+            std::uint32_t simulated = 0;  // bit c: configuration c is simulated here (at most 4)
+            for (int c = 0; c < configurations_; ++c) simulated |= work_.simulated(stratum, run, c) ? 1U << c : 0U;
             if (simulated == 0) continue;  // every configuration reuses another stratum's landing
             if (work_.already_done && work_.already_done(stratum, run, record_, resume_buffer_)) continue;
             std::size_t free = 0;
@@ -262,9 +263,8 @@ private:
             work_.context.sampler.sample(work_.context.strata[static_cast<std::size_t>(stratum)], run, item.sampled);
             item.stratum = stratum;
             item.run = run;
-            item.pending = simulated;
-            for (int c = 0; c < configurations_; ++c)
-                item.simulated[static_cast<std::size_t>(c)] = work_.simulated(stratum, run, c);
+            item.pending = std::popcount(simulated);
+            for (int c = 0; c < configurations_; ++c) item.simulated[static_cast<std::size_t>(c)] = (simulated >> c) & 1U;
             item.overruns = 0;
             item.in_use = true;
             return static_cast<int>(free);
@@ -313,13 +313,16 @@ long fill_reused_records(const CampaignContext& context, Checkpoint& checkpoint,
         for (std::size_t i = 0; i < items.size(); ++i) {
             const auto [stratum, run] = items[i];
             context.sampler.sample(context.strata[static_cast<std::size_t>(stratum)], run, sampled);
-            bool all_reused = true;
+            bool all_reused = true;  // and all written: the item is complete without a simulation
             for (int c = 0; c < configurations; ++c) {
                 const int from = context.reused_source(stratum, run, c, range_first);
                 all_reused = all_reused && from >= 0;
                 if (from < 0) continue;
                 checkpoint.read(layout.slot(from, run, c), slot);
-                if (!context.records.read(slot, {checkpoint.path(), from, run, c}, source)) continue;
+                if (!context.records.read(slot, {checkpoint.path(), from, run, c}, source)) {
+                    all_reused = false;
+                    continue;
+                }
                 fill_record(sampled, stratum, run, c, RunOutcome{source.landing, source.monitor_trip_time_s}, record);
                 twin_without_simulation(context, sampled, record, unused);
                 context.codec.encode(record, slot);
@@ -364,13 +367,15 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
         });
         if (!any_written) return false;
         checkpoint.read_many(first, slots_per_item, buffer);
+        bool simulated_any = false;  // an item with none is completed (and counted) by fill_reused_records
         for (int c = 0; c < configurations; ++c) {
             if (context.reused_source(stratum, run, c, begin) >= 0) continue;
+            simulated_any = true;
             const auto slot = buffer.subspan(static_cast<std::size_t>(c) * length, length);
             if (!context.records.read(slot, {checkpoint.path(), stratum, run, c}, record)) return false;
             if (item_overruns && is_overrun(campaign, record)) ++*item_overruns;
         }
-        return true;
+        return simulated_any;
     };
     std::atomic<long> items_done{0}, overruns{0};
     std::size_t next_item = 0;  // ranges ascend; one item may straddle two
