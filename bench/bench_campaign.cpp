@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "campaign_file.h"
+#include "checkpoint.h"
 #include "engine.h"
 #include "record_layout.h"
 

@@ -1,8 +1,10 @@
 # isbs::campaigns — campaign files, distributions, counter-based random streams,
-# strata, the parallel engine and its checkpoint.
+# strata, the parallel engine, its record stores (checkpoint, block in memory); and
+# isbs::campaigns_mpi, the MPI engine, when Open MPI is found.
 find_package(OpenMP REQUIRED)
 add_library(isbs_campaigns
   allocation.cpp
+  block_records.cpp
   campaign_file.cpp
   campaign_toml.cpp
   checkpoint.cpp
@@ -21,3 +23,14 @@ target_include_directories(isbs_campaigns PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRE
 target_link_libraries(isbs_campaigns PUBLIC isbs::faults $<BUILD_INTERFACE:isbs_compile_options> tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json
                       PRIVATE OpenMP::OpenMP_CXX)
+
+# The MPI engine (mpirun -np N isbs run ...), built when Open MPI is found; linking it
+# defines ISBS_WITH_MPI for its users.
+find_package(MPI COMPONENTS CXX QUIET)
+option(ISBS_WITH_MPI "Build the MPI distribution of campaigns" ${MPI_CXX_FOUND})
+if(ISBS_WITH_MPI)
+  add_library(isbs_campaigns_mpi mpi_engine.cpp)
+  add_library(isbs::campaigns_mpi ALIAS isbs_campaigns_mpi)
+  target_link_libraries(isbs_campaigns_mpi PUBLIC isbs::campaigns MPI::MPI_CXX PRIVATE isbs_compile_options)
+  target_compile_definitions(isbs_campaigns_mpi PUBLIC ISBS_WITH_MPI)
+endif()

@@ -84,8 +84,6 @@ void Checkpoint::write(std::size_t first_slot, std::span<const double> records) 
     write_all(fd_, records.data(), records.size_bytes(), offset, path_);
 }
 
-void Checkpoint::read(std::size_t slot, std::span<double> record) const { read_many(slot, 1, record); }
-
 std::vector<std::pair<std::size_t, std::size_t>> Checkpoint::written_slot_ranges() const {
     std::vector<std::pair<std::size_t, std::size_t>> ranges;
     const std::size_t slot_bytes = record_length_ * sizeof(double);

@@ -14,37 +14,36 @@
 #include <utility>
 #include <vector>
 
+#include "record_store.h"
+
 namespace isbs {
 
-class Checkpoint {
+class Checkpoint final : public RecordStore {
 public:
     /// Creates (resume = false: truncating any old one) or reopens (resume = true:
     /// the file must exist and match the campaign) the checkpoint at `path`.
     Checkpoint(std::string path, const std::string& campaign_hash, std::size_t record_length, std::size_t slots,
                bool resume);
-    ~Checkpoint();
+    ~Checkpoint() override;
     Checkpoint(const Checkpoint&) = delete;
     Checkpoint& operator=(const Checkpoint&) = delete;
 
-    std::size_t record_length() const { return record_length_; }
+    std::size_t record_length() const override { return record_length_; }
     std::size_t slots() const { return slots_; }
 
-    /// Writes consecutive slots from `first_slot` on; safe from several threads.
-    void write(std::size_t first_slot, std::span<const double> records);
-    /// Reads one slot (zeros where nothing was written).
-    void read(std::size_t slot, std::span<double> record) const;
-    /// Reads `count` consecutive slots from `first_slot` on.
-    void read_many(std::size_t first_slot, std::size_t count, std::span<double> records) const;
+    void write(std::size_t first_slot, std::span<const double> records) override;
+    void read_many(std::size_t first_slot, std::size_t count, std::span<double> records) const override;
 
     /// The ranges [first, last) of slots that may hold records: the file's data
     /// extents (SEEK_DATA/SEEK_HOLE), so that a resume reads what was written, not every
     /// slot of a huge campaign (a file system without holes gives the whole file).
-    std::vector<std::pair<std::size_t, std::size_t>> written_slot_ranges() const;
+    std::vector<std::pair<std::size_t, std::size_t>> written_slot_ranges() const override;
 
     /// The bytes the file takes once every slot is written.
     std::uintmax_t full_size_bytes() const { return kHeaderBytes + slots_ * record_length_ * sizeof(double); }
 
     const std::string& path() const { return path_; }
+    const std::string& name() const override { return path_; }
 
 private:
     static constexpr std::size_t kHeaderBytes = 64;

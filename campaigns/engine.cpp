@@ -53,7 +53,7 @@ struct CampaignContext {
     /// The stratum whose record (same run, same configuration) is this one's landing,
     /// when it is not simulated: its inert faults removed, and that run within the
     /// engine's range (`first_units`: where the range begins), so already in the
-    /// checkpoint or done in the same block. −1: simulate it.
+    /// store or done in the same block. −1: simulate it.
     int reused_source(int stratum, long run, int configuration, long first_units) const {
         const int source = sources[static_cast<std::size_t>(configuration)][static_cast<std::size_t>(stratum)];
         if (!reuse_inert || source == stratum || run < layout.runs_within(source, first_units)) return -1;
@@ -101,10 +101,10 @@ void fill_record(const SampledRun& sampled, int stratum, long run, int configura
     r.monitor_trip_time_s = outcome.monitor_trip_time_s;
 }
 
-/// What the threads of one block share: the items to do, the checkpoint, the counts.
+/// What the threads of one block share: the items to do, the record store, the counts.
 struct BlockWork {
     const CampaignContext& context;
-    Checkpoint& checkpoint;
+    RecordStore& store;
     const EngineOptions& options;
     long first, last;                    ///< progress units [first, last) (record_layout.h)
     long range_first;                    ///< where the engine's range begins, in units
@@ -133,7 +133,7 @@ struct BlockWork {
 /// One thread's landings of a block, fed to its lanes (batch_landing.h): items are
 /// taken from the block in turn and each configuration of an item is one landing, and
 /// a run that needs a simulated twin queues the twin as one more landing, ahead of new
-/// items; an item's records go to the checkpoint together once all are done.
+/// items; an item's records go to the store together once all are done.
 class WorkerQueue final : public LandingQueue {
 public:
     WorkerQueue(BlockWork& work, int width)
@@ -235,7 +235,7 @@ private:
         if (--item.pending > 0) return;
         for (int c = 0; c < configurations_; ++c)
             if (item.simulated[static_cast<std::size_t>(c)])
-                work_.checkpoint.write(work_.context.layout.slot(item.stratum, item.run, c),
+                work_.store.write(work_.context.layout.slot(item.stratum, item.run, c),
                                        std::span(item.slots).subspan(static_cast<std::size_t>(c) * length, length));
         work_.overruns += item.overruns;
         const long done = ++work_.items_done;
@@ -289,7 +289,7 @@ private:
 /// weight and fault draws, its twin set as simulating it would. A source not finished
 /// (an interrupted block) leaves its slot for the resume. Returns the items it completed
 /// that had nothing to simulate.
-long fill_reused_records(const CampaignContext& context, Checkpoint& checkpoint, long range_first, long first,
+long fill_reused_records(const CampaignContext& context, RecordStore& store, long range_first, long first,
                          long last, int threads) {
     const RecordLayout& layout = context.layout;
     const auto configurations = static_cast<int>(context.campaign.configurations.size());
@@ -318,15 +318,15 @@ long fill_reused_records(const CampaignContext& context, Checkpoint& checkpoint,
                 const int from = context.reused_source(stratum, run, c, range_first);
                 all_reused = all_reused && from >= 0;
                 if (from < 0) continue;
-                checkpoint.read(layout.slot(from, run, c), slot);
-                if (!context.records.read(slot, {checkpoint.path(), from, run, c}, source)) {
+                store.read(layout.slot(from, run, c), slot);
+                if (!context.records.read(slot, {store.name(), from, run, c}, source)) {
                     all_reused = false;
                     continue;
                 }
                 fill_record(sampled, stratum, run, c, RunOutcome{source.landing, source.monitor_trip_time_s}, record);
                 twin_without_simulation(context, sampled, record, unused);
                 context.codec.encode(record, slot);
-                checkpoint.write(layout.slot(stratum, run, c), slot);
+                store.write(layout.slot(stratum, run, c), slot);
             }
             if (all_reused) ++completed;
         }
@@ -336,7 +336,7 @@ long fill_reused_records(const CampaignContext& context, Checkpoint& checkpoint,
 
 }  // namespace
 
-EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options) {
+EngineResult run_campaign(const Campaign& campaign, RecordStore& store, const EngineOptions& options) {
     const CampaignContext context(campaign, options.reuse_inert);
     const RecordLayout& layout = context.layout;
     const auto configurations = static_cast<int>(campaign.configurations.size());
@@ -354,25 +354,25 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
 
     // What a previous (interrupted) attempt already finished: only the written parts of
-    // the checkpoint are read, so a fresh or barely started huge campaign starts at once.
-    const auto written = checkpoint.written_slot_ranges();
+    // the store are read, so a fresh or barely started huge campaign starts at once.
+    const auto written = store.written_slot_ranges();
     const std::size_t slots_per_item = static_cast<std::size_t>(configurations);
     RunRecord scratch;
     std::vector<double> item_slots(length * slots_per_item);
-    // True when every simulated record of (stratum, run) is in the checkpoint.
+    // True when every simulated record of (stratum, run) is in the store.
     const auto finished = [&](int stratum, long run, RunRecord& record, std::span<double> buffer, long* item_overruns) {
         const std::size_t first = layout.slot(stratum, run, 0);
         const bool any_written = std::any_of(written.begin(), written.end(), [&](const auto& range) {
             return first < range.second && first + slots_per_item > range.first;
         });
         if (!any_written) return false;
-        checkpoint.read_many(first, slots_per_item, buffer);
+        store.read_many(first, slots_per_item, buffer);
         bool simulated_any = false;  // an item with none is completed (and counted) by fill_reused_records
         for (int c = 0; c < configurations; ++c) {
             if (context.reused_source(stratum, run, c, begin) >= 0) continue;
             simulated_any = true;
             const auto slot = buffer.subspan(static_cast<std::size_t>(c) * length, length);
-            if (!context.records.read(slot, {checkpoint.path(), stratum, run, c}, record)) return false;
+            if (!context.records.read(slot, {store.name(), stratum, run, c}, record)) return false;
             if (item_overruns && is_overrun(campaign, record)) ++*item_overruns;
         }
         return simulated_any;
@@ -398,7 +398,7 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
     const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
     for (long first = begin; first < end; first += block) {
         const long last = std::min(first + block, end);
-        BlockWork work{context, checkpoint, options, first, last, begin, {}, {}, {}, items_done, overruns, items_total, {},
+        BlockWork work{context, store, options, first, last, begin, {}, {}, {}, items_done, overruns, items_total, {},
                        elapsed};
         for (int s = 0; s < layout.strata(); ++s)
             work.block_items.push_back((s == 0 ? 0 : work.block_items.back()) + layout.runs_within(s, last) -
@@ -421,7 +421,7 @@ EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, cons
         }
         if (failure) std::rethrow_exception(failure);
         result.landings += work.landings;
-        items_done += fill_reused_records(context, checkpoint, begin, first, last, options.threads);
+        items_done += fill_reused_records(context, store, begin, first, last, options.threads);
         if (options.progress) options.progress({items_done.load(), items_total, overruns.load(), elapsed()});
         if (options.interrupt && options.interrupt->load()) {
             result.interrupted = true;

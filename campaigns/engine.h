@@ -1,7 +1,7 @@
 #pragma once
 // The Monte Carlo engine: runs every (stratum, run) of a campaign in every
 // configuration on OpenMP threads (dynamic, item by item), writes each finished
-// run to the checkpoint at once, and proceeds in blocks of runs so that stopping
+// run to the record store at once, and proceeds in blocks of runs so that stopping
 // rules and interruptions act between blocks. Results never depend on the thread
 // count: each run is a pure function of its index, stored at its own slot.
 
@@ -11,7 +11,7 @@
 
 #include "campaign.h"
 #include "outcomes.h"
-#include "checkpoint.h"
+#include "record_store.h"
 #include "run_record.h"
 #include "strata.h"
 #include "tick_observer.h"
@@ -57,8 +57,9 @@ struct EngineResult {
     double wall_time_s = 0;
 };
 
-/// Runs the campaign's missing runs into `checkpoint` (created or resumed by the caller).
-EngineResult run_campaign(const Campaign& campaign, Checkpoint& checkpoint, const EngineOptions& options);
+/// Runs the campaign's missing runs of [run_begin, run_end) into `store` (a checkpoint
+/// created or resumed by the caller, or a block held in memory).
+EngineResult run_campaign(const Campaign& campaign, RecordStore& store, const EngineOptions& options);
 
 /// The true plant of (stratum, run): its sampled inputs, runway and latent faults (what
 /// a trace of the run is evaluated on).

@@ -16,6 +16,15 @@ long RecordLayout::runs_within(int stratum, long units) const {
     return static_cast<long>(static_cast<long long>(n) * units / units_);  // n, U ≤ 1e8: no overflow
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> RecordLayout::unit_slot_ranges(long begin, long end) const {
+    std::vector<std::pair<std::size_t, std::size_t>> ranges;
+    for (int s = 0; s < strata(); ++s) {
+        const long first = runs_within(s, begin);
+        ranges.emplace_back(slot(s, first, 0), static_cast<std::size_t>(runs_within(s, end) - first) * configurations_);
+    }
+    return ranges;
+}
+
 std::pair<int, long> RecordLayout::item_position(std::size_t item) const {
     const auto after = std::upper_bound(offsets_.begin(), offsets_.end(), item);
     const auto stratum = static_cast<std::size_t>(after - offsets_.begin()) - 1;

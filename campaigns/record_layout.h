@@ -38,6 +38,9 @@ public:
     std::pair<int, long> item_position(std::size_t item) const;
 
     std::size_t slots() const { return items() * configurations_; }
+    /// The slots of units [begin, end): per stratum, (first slot, slot count) — each
+    /// stratum's runs there are consecutive slots.
+    std::vector<std::pair<std::size_t, std::size_t>> unit_slot_ranges(long begin, long end) const;
     std::size_t slot(int stratum, long run, int configuration) const {
         return item(stratum, run) * configurations_ + static_cast<std::size_t>(configuration);
     }

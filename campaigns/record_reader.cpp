@@ -61,7 +61,7 @@ bool RecordChecker::read(std::span<const double> slot, const SlotAddress& addres
     return true;
 }
 
-void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long units_done,
+void for_each_record(const Campaign& campaign, const RecordStore& store, long units_done,
                      const std::function<void(const RunRecord&)>& visit) {
     const RecordChecker checker(campaign);
     const RecordCodec& codec = checker.codec();
@@ -77,11 +77,11 @@ void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, lon
     RunRecord record;
     for (int s = 0; s < strata; ++s) {
         for (long run = 0; run < layout.runs_within(s, units_done); ++run) {
-            checkpoint.read_many(layout.slot(s, run, 0), configurations, slots);
+            store.read_many(layout.slot(s, run, 0), configurations, slots);
             for (std::size_t c = 0; c < configurations; ++c) {
                 const std::span<const double> slot(slots.data() + c * codec.length(), codec.length());
-                if (!checker.read(slot, {checkpoint.path(), s, run, static_cast<int>(c)}, record))
-                    throw InputError({checkpoint.path(), 0, ""}, "lacks run " + std::to_string(run) + " of stratum " +
+                if (!checker.read(slot, {store.name(), s, run, static_cast<int>(c)}, record))
+                    throw InputError({store.name(), 0, ""}, "lacks run " + std::to_string(run) + " of stratum " +
                                                                      all_strata[static_cast<std::size_t>(s)].label);
                 if (!no_fault_stratum.empty()) {
                     TwinOutcome& twin = no_fault_stratum[static_cast<std::size_t>(run) * configurations + c];

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "campaign.h"
-#include "checkpoint.h"
+#include "record_store.h"
 #include "record_layout.h"
 #include "run_record.h"
 #include "strata.h"
@@ -55,7 +55,7 @@ private:
 /// in index order: stratum by stratum, run by run, configuration by configuration, with
 /// the stratified twins filled in from the no-fault stratum; InputError naming the
 /// first missing or corrupt record.
-void for_each_record(const Campaign& campaign, const Checkpoint& checkpoint, long units_done,
+void for_each_record(const Campaign& campaign, const RecordStore& store, long units_done,
                      const std::function<void(const RunRecord&)>& visit);
 
 }  // namespace isbs

@@ -24,11 +24,6 @@ add_dependencies(isbs isbs_version)
 target_link_libraries(isbs PRIVATE isbs::reports isbs::campaigns isbs::faults isbs::core isbs_compile_options CLI11::CLI11 nlohmann_json::nlohmann_json
                       OpenMP::OpenMP_CXX)
 
-# MPI distribution of campaigns (mpirun -np N isbs run ...), built when Open MPI is found.
-find_package(MPI COMPONENTS CXX QUIET)
-option(ISBS_WITH_MPI "Build the MPI distribution of campaigns" ${MPI_CXX_FOUND})
-if(ISBS_WITH_MPI)
-  target_sources(isbs PRIVATE mpi_campaign.cpp)
-  target_link_libraries(isbs PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(isbs PRIVATE ISBS_WITH_MPI)
+if(TARGET isbs::campaigns_mpi)
+  target_link_libraries(isbs PRIVATE isbs::campaigns_mpi)
 endif()

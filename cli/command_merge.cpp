@@ -8,6 +8,7 @@
 #include "atomic_file.h"
 #include "campaign_file.h"
 #include "campaign_outputs.h"
+#include "checkpoint.h"
 #include "command_options.h"
 #include "commands.h"
 #include "engine.h"

@@ -17,6 +17,7 @@
 #include "allocation.h"
 #include "campaign_file.h"
 #include "campaign_plan.h"
+#include "checkpoint.h"
 #include "command_options.h"
 #include "commands.h"
 #include "engine.h"

@@ -18,6 +18,7 @@
 #include "campaign_file.h"
 #include "campaign_outputs.h"
 #include "campaign_plan.h"
+#include "checkpoint.h"
 #include "command_options.h"
 #include "commands.h"
 #include "engine.h"
@@ -26,7 +27,7 @@
 #include "record_layout.h"
 #include "shard.h"
 #ifdef ISBS_WITH_MPI
-#include "mpi_campaign.h"
+#include "mpi_engine.h"
 #endif
 
 namespace isbs::cli {
@@ -45,17 +46,6 @@ struct RunOptions {
     int lanes = widest_lane_width();
     bool resume = false;
 };
-
-/// Removes the ranks' scratch folder. A worker rank may be removing its own file in it
-/// at the same moment (or, interrupted, still writing one), so a failed attempt is
-/// retried; it never fails the campaign.
-void remove_rank_scratch(const std::string& folder) {
-    for (int attempt = 0; attempt < 5; ++attempt) {
-        std::error_code error;
-        std::filesystem::remove_all(folder, error);
-        if (!error) return;
-    }
-}
 
 int run_run(const RunOptions& options) {
     const Campaign campaign = load_campaign(options.file);
@@ -79,8 +69,7 @@ int run_run(const RunOptions& options) {
         // mpirun forwards Ctrl-C to every rank; rank 0 alone decides what stops.
         std::signal(SIGINT, SIG_IGN);
         std::signal(SIGTERM, SIG_IGN);
-        prepare_output_folder(out + "/.ranks");  // rank 0 may be creating `out` at the same moment
-        run_campaign_mpi(campaign, nullptr, out + "/.ranks", threads, options.lanes, nullptr);
+        run_campaign_mpi(campaign, nullptr, threads, options.lanes, nullptr);
         return 0;
     }
 #endif
@@ -133,9 +122,8 @@ int run_run(const RunOptions& options) {
     std::signal(SIGTERM, on_interrupt);
 #ifdef ISBS_WITH_MPI
     const EngineResult result =
-        distributed ? run_campaign_mpi(campaign, &checkpoint, out + "/.ranks", threads, options.lanes, &g_interrupted)
+        distributed ? run_campaign_mpi(campaign, &checkpoint, threads, options.lanes, &g_interrupted)
                     : run_campaign(campaign, checkpoint, engine);
-    if (distributed) remove_rank_scratch(out + "/.ranks");
 #else
     const EngineResult result = run_campaign(campaign, checkpoint, engine);
 #endif

@@ -9,14 +9,14 @@
 
 #include "commands.h"
 #ifdef ISBS_WITH_MPI
-#include "mpi_campaign.h"
+#include "mpi_engine.h"
 #endif
 #include "input_error.h"
 #include "version.h"
 
 int main(int argc, char** argv) {
 #ifdef ISBS_WITH_MPI
-    const isbs::cli::MpiSession mpi(argc, argv);
+    const isbs::MpiSession mpi(argc, argv);
 #endif
     CLI::App app{"isbs: fault-injection and reliability analysis of the integrated self-powered brake system"};
     app.set_version_flag("--version", std::string("isbs ") + ISBS_VERSION + " (" + ISBS_GIT_COMMIT + ")");

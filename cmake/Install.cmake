@@ -8,6 +8,7 @@ set(isbs_floors core faults campaigns reports)
 foreach(floor IN LISTS isbs_floors)
   set_target_properties(isbs_${floor} PROPERTIES EXPORT_NAME ${floor})
   file(GLOB floor_headers ${PROJECT_SOURCE_DIR}/${floor}/*.h)
+  list(REMOVE_ITEM floor_headers ${PROJECT_SOURCE_DIR}/campaigns/mpi_engine.h)  # the executable's own, not installed
   install(FILES ${floor_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/isbs)
 endforeach()
 install(TARGETS isbs_core isbs_faults isbs_campaigns isbs_reports EXPORT isbsTargets

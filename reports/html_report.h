@@ -8,6 +8,7 @@
 #include <string>
 
 #include "campaign_statistics.h"
+#include "checkpoint.h"
 #include "summary_json.h"
 
 namespace isbs {

@@ -39,15 +39,17 @@ fi
 cmp long/runs.csv cut/runs.csv
 echo "interrupted (exit $status) and resumed under MPI: same runs.csv"
 
-# A worker that fails (its scratch file cannot be created) stops the campaign with a
-# message and a failure exit; rank 0 never waits for it.
-mkdir -p failing/.ranks/rank-1.bin
+# A worker that fails (here: rank 1 reads another campaign than rank 0) stops the
+# campaign with a message and a failure exit; rank 0 never waits for it.
+{ cat "$campaign"; echo "# rank 1's copy, edited"; } > other.toml
 set +e
-timeout 120 "${mpi[@]}" -np 2 "$isbs" run "$campaign" --out failing --threads 1 >failing.log 2>&1
+timeout 120 "${mpi[@]}" -np 2 bash -c 'f=$1; [ "$OMPI_COMM_WORLD_RANK" = 1 ] && f=$2; exec "$0" run "$f" --out failing --threads 1' \
+  "$isbs" "$campaign" other.toml >failing.log 2>&1
 status=$?
 set -e
 if [ $status -eq 0 ] || [ $status -eq 124 ]; then
   echo "a failing worker: exit $status (want a failure, not success or a hang)"; cat failing.log; exit 1
 fi
+grep -q "read a different campaign" failing.log || { echo "no different-campaign message"; cat failing.log; exit 1; }
 grep -q "a worker failed" failing.log || { echo "no worker-failure message"; cat failing.log; exit 1; }
 echo "a failing worker stops the campaign (exit $status) with its message"

@@ -11,6 +11,7 @@
 #include "allocation.h"
 #include "campaign_plan.h"
 #include "campaign_test_support.h"
+#include "checkpoint.h"
 #include "runs_csv.h"
 #include "coverage_support.h"
 #include "intervals.h"

@@ -3,12 +3,15 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <tuple>
 
+#include "block_records.h"
 #include "campaign_test_support.h"
+#include "checkpoint.h"
 
 using isbs::test::read_text;
 using isbs::test::run_isbs;
@@ -113,4 +116,37 @@ TEST_CASE("merge refuses a shard manifest that does not describe a shard of the 
     CHECK(empty_shard.exit_code == 2);
     CHECK_THAT(empty_shard.err, Catch::Contains("--shard: expected K/N"));
     CHECK_FALSE(std::filesystem::exists(dir + "/e"));
+}
+
+TEST_CASE("a block run into memory holds the bits the checkpoint holds at its slots, and nothing outside them",
+          "[shards][mpi]") {
+    // What an MPI worker sends: the engine's records of units [begin, end) in a BlockRecords.
+    const isbs::Campaign campaign = isbs::load_campaign(test_campaign("target-allocation.toml"));
+    const isbs::RecordLayout layout(campaign);
+    const isbs::RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
+    const std::string path = isbs::test::make_temp_dir() + "/checkpoint.bin";
+    isbs::Checkpoint whole(path, campaign.file_hash, codec.length(), layout.slots(), false);
+    isbs::EngineOptions options;
+    options.threads = 2;
+    REQUIRE(isbs::run_campaign(campaign, whole, options).runs_done == campaign.runs);
+
+    const long begin = campaign.runs / 3, end = 2 * campaign.runs / 3;
+    isbs::BlockRecords block(layout, begin, end, codec.length());
+    options.run_begin = begin;
+    options.run_end = end;
+    REQUIRE(isbs::run_campaign(campaign, block, options).runs_done == end);
+    std::size_t at = 0, slots = 0;
+    for (const auto& [first, count] : block.ranges()) {
+        std::vector<double> expected(count * codec.length());
+        whole.read_many(first, count, expected);
+        const auto got = block.buffer().subspan(at, expected.size());
+        CHECK(std::memcmp(got.data(), expected.data(), expected.size() * sizeof(double)) == 0);
+        at += expected.size();
+        slots += count;
+    }
+    CHECK(at == block.buffer().size());
+    CHECK(slots > 0);
+    std::vector<double> record(codec.length());
+    CHECK_THROWS_AS(block.read(layout.slot(0, layout.runs_within(0, end), 0), record), std::out_of_range);
+    CHECK_THROWS_AS(block.write(layout.slot(0, 0, 0), record), std::out_of_range);
 }
