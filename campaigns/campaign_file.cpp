@@ -7,6 +7,7 @@
 
 #include "allocation.h"
 #include "campaign_toml.h"
+#include "fault_injector.h"
 #include "fault_spec.h"
 #include "parameter_table.h"
 #include "runway_conditions.h"
@@ -263,7 +264,7 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
                          "unknown fault '" + id + "' (faults: " + std::string(fault_id_list()) + ")");
 
     std::vector<std::string_view> allowed = {"id", "probability"};
-    if (!info->latent) allowed.push_back("onset_s");
+    if (!info->latent()) allowed.push_back("onset_s");
     for (const auto& severity : info->severities) allowed.push_back(severity.key);
     if (!info->modes.empty()) {
         allowed.push_back("mode");
@@ -452,6 +453,7 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
         std::size_t index = 0;
         for (const toml::node& fault : *faults->as_array()) {
             // Fault combinations are bit masks of 64 bits.
+            static_assert(kMaxCampaignFaults <= kMaxRunFaults, "a run can carry every fault of its campaign");
             if (index == kMaxCampaignFaults)
                 throw InputError(at(context, fault, "faults[" + std::to_string(index + 1) + "]"),
                                  "a campaign has at most " + std::to_string(kMaxCampaignFaults) + " faults");

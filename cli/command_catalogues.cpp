@@ -19,7 +19,7 @@ std::string range(double min, double max) { return "[" + shortest_text(min) + ",
 int run_faults() {
     std::cout << "Faults (SPEC = ID[:key=value[,key=value]][@ONSET_S]; onset in s from touchdown, default 0):\n";
     for (const auto& fault : fault_catalogue()) {
-        std::cout << "\n  " << fault.id << (fault.latent ? "  (latent: present from touchdown, no onset)" : "")
+        std::cout << "\n  " << fault.id << (fault.latent() ? "  (latent: present from touchdown, no onset)" : "")
                   << "\n      " << fault.doc << '\n';
         for (const auto& s : fault.severities)
             std::cout << "      " << s.key << " = " << shortest_text(s.default_value) << "  "

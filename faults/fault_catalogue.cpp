@@ -4,6 +4,7 @@
 #include <string>
 
 #include "enum_table.h"
+#include "fault_spec.h"
 
 namespace isbs {
 namespace {
@@ -17,37 +18,62 @@ constexpr std::array<SeverityInfo, 1> kPrecharge = {
 constexpr std::array<SeverityInfo, 1> kRelief = {
     SeverityInfo{"k_stuck", "m^3/(s*Pa)", 1e-12, 0.0, 1e-8, "extra flow to tank K_stuck p_s"}};
 
+double biased(double reading, double value, double) { return reading + value; }
+double scaled(double reading, double value, double) { return reading * (1.0 + value); }
+double held(double, double, double last_before_onset) { return last_before_onset; }
+double zero(double, double, double) { return 0.0; }
+
 constexpr std::array<SensorModeInfo, 4> kWheelModes = {
-    SensorModeInfo{SensorMode::bias, "bias", "rad/s", -1000, 1000, "w_m = w + value"},
-    SensorModeInfo{SensorMode::scale, "scale", "-", -1, 10, "w_m = w (1 + value)"},
-    SensorModeInfo{SensorMode::stuck, "stuck", "", 0, 0, "w_m holds the last value read before the onset"},
-    SensorModeInfo{SensorMode::dropout, "dropout", "", 0, 0, "w_m reads 0"},
+    SensorModeInfo{"bias", biased, "rad/s", -1000, 1000, "w_m = w + value"},
+    SensorModeInfo{"scale", scaled, "-", -1, 10, "w_m = w (1 + value)"},
+    SensorModeInfo{"stuck", held, "", 0, 0, "w_m holds the last value read before the onset"},
+    SensorModeInfo{"dropout", zero, "", 0, 0, "w_m reads 0"},
 };
 constexpr std::array<SensorModeInfo, 2> kGroundModes = {
-    SensorModeInfo{SensorMode::bias, "bias", "m/s", -100, 100, "v_m = v + value"},
-    SensorModeInfo{SensorMode::scale, "scale", "-", -1, 10, "v_m = v (1 + value)"},
+    SensorModeInfo{"bias", biased, "m/s", -100, 100, "v_m = v + value"},
+    SensorModeInfo{"scale", scaled, "-", -1, 10, "v_m = v (1 + value)"},
 };
+
+/// The effects, one per fault (FAULTS.md §1).
+constexpr FaultEffect kNoPumpDrive{.edit_modifiers = [](PlantModifiers& m, const FaultSpec&) { m.pump_drive_intact = false; }};
+constexpr FaultEffect kWornPump{
+    .edit_plant = [](Parameters& p, const FaultSpec& f) { p.pump.eta_volumetric *= 1.0 - f.severity[0]; }};
+constexpr FaultEffect kPilotLeakage{
+    .edit_modifiers = [](PlantModifiers& m, const FaultSpec& f) { m.pilot_leak_factor *= f.severity[0]; }};
+constexpr FaultEffect kPrechargeLost{
+    .edit_plant = [](Parameters& p, const FaultSpec& f) { p.accumulator.precharge_pa *= 1.0 - f.severity[0]; }};
+constexpr FaultEffect kReliefOpen{
+    .edit_modifiers = [](PlantModifiers& m, const FaultSpec& f) { m.extra_supply_leak_m3pspa += f.severity[0]; }};
+constexpr FaultEffect kServoStarved{.edit_modifiers = [](PlantModifiers& m, const FaultSpec&) { m.servo_supply_blocked = true; }};
+constexpr FaultEffect kWheelReading{.reading = &SensedSignals::wheel_speed_radps};
+constexpr FaultEffect kGroundReading{.reading = &SensedSignals::ground_speed_mps};
+constexpr FaultEffect kCentralUnpressurised{
+    .edit_modifiers = [](PlantModifiers& m, const FaultSpec&) { m.central.supply_pressure_pa = 0.0; }};
+constexpr FaultEffect kMotorDead{.edit_modifiers = [](PlantModifiers& m, const FaultSpec&) {
+    m.motor_on = false;
+    m.motor = {};
+}};
 
 constexpr std::array kCatalogue = {
     FaultInfo{FaultKind::pump_shaft_shear, "pump-shaft-shear",
-              "the pump's drive shaft or gear shears: no pump flow, no pump torque", false, {}, {}},
-    FaultInfo{FaultKind::pump_wear, "pump-wear", "worn pump: lower volumetric efficiency (latent)", true, kWear, {}},
-    FaultInfo{FaultKind::servo_leakage, "servo-leakage", "pilot-stage / spool wear: more pilot leakage", false,
+              "the pump's drive shaft or gear shears: no pump flow, no pump torque", kNoPumpDrive, {}, {}},
+    FaultInfo{FaultKind::pump_wear, "pump-wear", "worn pump: lower volumetric efficiency (latent)", kWornPump, kWear, {}},
+    FaultInfo{FaultKind::servo_leakage, "servo-leakage", "pilot-stage / spool wear: more pilot leakage", kPilotLeakage,
               kLeakage, {}},
     FaultInfo{FaultKind::accumulator_precharge_loss, "accumulator-precharge-loss",
-              "gas leaked out of the accumulator (latent)", true, kPrecharge, {}},
+              "gas leaked out of the accumulator (latent)", kPrechargeLost, kPrecharge, {}},
     FaultInfo{FaultKind::relief_stuck_open, "relief-stuck-open", "the security valve sticks open: supply oil to tank",
-              false, kRelief, {}},
+              kReliefOpen, kRelief, {}},
     FaultInfo{FaultKind::shutoff_stuck_closed, "shutoff-stuck-closed",
-              "the shut-off valve sticks closed: the servo-valve receives no oil from any source", false, {}, {}},
-    FaultInfo{FaultKind::wheel_speed_sensor, "wheel-speed-sensor", "the braked wheel's speed sensor misreads", false,
-              {}, kWheelModes},
+              "the shut-off valve sticks closed: the servo-valve receives no oil from any source", kServoStarved, {}, {}},
+    FaultInfo{FaultKind::wheel_speed_sensor, "wheel-speed-sensor", "the braked wheel's speed sensor misreads",
+              kWheelReading, {}, kWheelModes},
     FaultInfo{FaultKind::ground_speed_sensor, "ground-speed-sensor", "the nose-wheel (ground speed) sensor misreads",
-              false, {}, kGroundModes},
+              kGroundReading, {}, kGroundModes},
     FaultInfo{FaultKind::central_hydraulic_loss, "central-hydraulic-loss",
-              "the aircraft central hydraulic system is lost: the isbs+central fallback has no source", false, {}, {},
-              Configuration::central},
-    FaultInfo{FaultKind::backup_motor_fail, "backup-motor-fail", "the backup motor never engages", false, {}, {},
+              "the aircraft central hydraulic system is lost: the isbs+central fallback has no source",
+              kCentralUnpressurised, {}, {}, Configuration::central},
+    FaultInfo{FaultKind::backup_motor_fail, "backup-motor-fail", "the backup motor never engages", kMotorDead, {}, {},
               Configuration::backup_motor},
 };
 

@@ -1,12 +1,16 @@
 #pragma once
 // The fault catalogue (FAULTS.md §1) as typed data: every fault the plant can
-// suffer, with its severity parameters (unit, default, allowed range) and doc.
+// suffer, with its severity parameters (unit, default, allowed range), its doc and
+// its effect on a landing. A fault is one row here: the injector (fault_injector.h)
+// and the run (run.h) apply the rows' effects and name no fault themselves.
 
 #include <optional>
 #include <span>
 #include <string_view>
 
 #include "configurations.h"
+#include "landing_hooks.h"
+#include "parameters.h"
 
 namespace isbs {
 
@@ -33,29 +37,45 @@ struct SeverityInfo {
     std::string_view doc;
 };
 
-/// How a faulty sensor reads (FAULTS.md §1): reading + value, reading · (1 + value),
-/// the last reading before the onset, or 0.
-enum class SensorMode { bias, scale, stuck, dropout };
-
-/// A sensor-fault mode; `value_unit` empty when the mode takes no value.
+/// How a faulty sensor reads (FAULTS.md §1), e.g. reading + value, reading · (1 + value),
+/// the last reading before the onset, or 0; `value_unit` empty when the mode takes no value.
 struct SensorModeInfo {
-    SensorMode mode;
     std::string_view name;
+    /// The faulty reading from the true `reading`, the mode's `value` and `held`, the
+    /// last reading before the onset.
+    double (*transform)(double reading, double value, double held);
     std::string_view value_unit;
     double min_value;
     double max_value;
     std::string_view doc;
 };
 
+struct FaultSpec;
+
+/// What a fault does to a landing; one of the three is set.
+struct FaultEffect {
+    /// A latent fault (present from touchdown, no onset): the edit of the true plant.
+    void (*edit_plant)(Parameters& plant, const FaultSpec& fault) = nullptr;
+    /// Each tick from the onset: the edit of the plant modifiers, made after the
+    /// configuration's backup source has set them.
+    void (*edit_modifiers)(PlantModifiers& modifiers, const FaultSpec& fault) = nullptr;
+    /// A sensor fault: the reading it corrupts from the onset, by its mode's transform.
+    double SensedSignals::*reading = nullptr;
+};
+
 struct FaultInfo {
     FaultKind kind;
     std::string_view id;
     std::string_view doc;
-    bool latent;                                 ///< present from touchdown; takes no onset
+    FaultEffect effect;
     std::span<const SeverityInfo> severities;
     std::span<const SensorModeInfo> modes;       ///< sensor faults only
-    /// The configuration whose backup component it breaks; nullopt: an ISBS component, present everywhere.
+    /// The configuration whose backup component it breaks (inert elsewhere); nullopt:
+    /// an ISBS component, present everywhere.
     std::optional<Configuration> component_of = std::nullopt;
+
+    /// Present from touchdown; takes no onset.
+    bool latent() const { return effect.edit_plant != nullptr; }
 };
 
 std::span<const FaultInfo> fault_catalogue();

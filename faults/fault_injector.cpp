@@ -7,72 +7,50 @@
 namespace isbs {
 
 FaultInjector::FaultInjector(const Parameters& plant, Configuration configuration, std::span<const FaultSpec> faults,
-                             double period_s)
+                             double period_s, Storage& storage)
     : plant_(plant), configuration_(configuration), monitor_(plant.monitor) {
     if (faults.size() > kMaxRunFaults)
         throw InputError({"", 0, "--fault"}, "at most " + std::to_string(kMaxRunFaults) + " faults in one landing");
-    for (std::size_t i = 0; i < faults.size(); ++i) {
+    std::size_t acting = 0;
+    for (const FaultSpec& fault : faults) {
+        if (!fault_acts_in(fault.kind, configuration)) continue;
         // A fault acts from the first controller tick at or after its onset.
-        const auto onset_tick = static_cast<long>(std::ceil(faults[i].onset_s / period_s - 1e-9));
-        storage_[i] = {&faults[i], onset_tick < 0 ? 0 : onset_tick};
+        const auto onset_tick = static_cast<long>(std::ceil(fault.onset_s / period_s - 1e-9));
+        storage[acting++] = {&fault, onset_tick < 0 ? 0 : onset_tick};
     }
-    faults_ = std::span(storage_).first(faults.size());
-}
-
-bool FaultInjector::any_active(FaultKind kind, long tick) const {
-    for (const ActiveFault& fault : faults_)
-        if (fault.spec->kind == kind && active(fault, tick)) return true;
-    return false;
+    faults_ = std::span(storage).first(acting);
 }
 
 double FaultInjector::corrupt(ActiveFault& fault, long tick, double reading) const {
     if (!active(fault, tick)) {
-        fault.stuck_reading = reading;  // the last value read before the onset
+        fault.held_reading = reading;  // the last value read before the onset
         return reading;
     }
-    if (tick == 0) fault.stuck_reading = reading;
-    switch (fault.spec->info().modes[static_cast<std::size_t>(fault.spec->mode)].mode) {
-        case SensorMode::bias: return reading + fault.spec->mode_value;
-        case SensorMode::scale: return reading * (1.0 + fault.spec->mode_value);
-        case SensorMode::stuck: return fault.stuck_reading;
-        case SensorMode::dropout: return 0.0;
-    }
-    return reading;  // unreachable: every mode is handled above (-Wswitch names a new one)
+    if (tick == 0) fault.held_reading = reading;
+    const FaultSpec& spec = *fault.spec;
+    return spec.info().modes[static_cast<std::size_t>(spec.mode)].transform(reading, spec.mode_value,
+                                                                            fault.held_reading);
 }
 
 SensedSignals FaultInjector::sense(long tick, double, const State& y) {
     SensedSignals sensed{y[kGroundSpeed], y[kWheelSpeed]};
-    for (ActiveFault& fault : faults_) {
-        if (fault.spec->kind == FaultKind::ground_speed_sensor)
-            sensed.ground_speed_mps = corrupt(fault, tick, sensed.ground_speed_mps);
-        else if (fault.spec->kind == FaultKind::wheel_speed_sensor)
-            sensed.wheel_speed_radps = corrupt(fault, tick, sensed.wheel_speed_radps);
-    }
+    for (ActiveFault& fault : faults_)
+        if (const auto reading = fault.spec->info().effect.reading)
+            sensed.*reading = corrupt(fault, tick, sensed.*reading);
     return sensed;
 }
 
 void FaultInjector::modify(long tick, double time_s, const State& y, const SensedSignals& sensed,
                            const ControllerCommand& command, PlantModifiers& modifiers) {
     modifiers = PlantModifiers{};
+    set_backup_source(time_s, y, sensed, command, modifiers);
+    for (const ActiveFault& fault : faults_)
+        if (const auto edit = fault.spec->info().effect.edit_modifiers; edit && active(fault, tick))
+            edit(modifiers, *fault.spec);
+}
 
-    // Faults of the plant itself.
-    for (const ActiveFault& fault : faults_) {
-        if (!active(fault, tick)) continue;
-        switch (fault.spec->kind) {
-            case FaultKind::pump_shaft_shear: modifiers.pump_drive_intact = false; break;
-            case FaultKind::servo_leakage: modifiers.pilot_leak_factor *= fault.spec->severity[0]; break;
-            case FaultKind::relief_stuck_open: modifiers.extra_supply_leak_m3pspa += fault.spec->severity[0]; break;
-            case FaultKind::shutoff_stuck_closed: modifiers.servo_supply_blocked = true; break;
-            case FaultKind::pump_wear:
-            case FaultKind::accumulator_precharge_loss: break;  // latent: on the plant's parameters (run.cpp)
-            case FaultKind::wheel_speed_sensor:
-            case FaultKind::ground_speed_sensor: break;         // on the readings (sense)
-            case FaultKind::central_hydraulic_loss:
-            case FaultKind::backup_motor_fail: break;           // on the backup source, below
-        }
-    }
-
-    // The configuration's backup source.
+void FaultInjector::set_backup_source(double time_s, const State& y, const SensedSignals& sensed,
+                                      const ControllerCommand& command, PlantModifiers& modifiers) {
     monitor_.update(time_s, y[kSupplyPressure], sensed.ground_speed_mps, command.braking);
     const std::optional<double> trip_s = monitor_.trip_time_s();
     const auto engaged_after = [&](double delay_s) { return trip_s && time_s >= *trip_s + delay_s - 1e-9; };
@@ -86,14 +64,12 @@ void FaultInjector::modify(long tick, double time_s, const State& y, const Sense
             if (command.braking && sensed.ground_speed_mps < plant_.aux_motor.on_speed_mps) drive(plant_.aux_motor.motor);
             break;
         case Configuration::backup_motor:
-            if (engaged_after(plant_.backup_motor.engage_time_s) && !any_active(FaultKind::backup_motor_fail, tick))
-                drive(plant_.backup_motor.motor);
+            if (engaged_after(plant_.backup_motor.engage_time_s)) drive(plant_.backup_motor.motor);
             break;
         case Configuration::central:
             if (engaged_after(plant_.central.switch_time_s)) {
                 modifiers.central_connected = true;
-                const bool lost = any_active(FaultKind::central_hydraulic_loss, tick);
-                modifiers.central = {lost ? 0.0 : plant_.central.supply_pressure_pa, plant_.central.line_gain_m3pssqrtpa};
+                modifiers.central = {plant_.central.supply_pressure_pa, plant_.central.line_gain_m3pssqrtpa};
             }
             break;
     }

@@ -1,7 +1,9 @@
 #pragma once
 // The one injection point of faults and backup sources into a landing: a
-// LandingHooks that corrupts the sensed signals and sets the plant modifiers each
-// tick from the run's faults (each from its onset) and configuration.
+// LandingHooks that sets the plant modifiers each tick from the configuration's
+// backup source and then applies the catalogue effects (fault_catalogue.h) of the
+// run's faults, each from its onset, and corrupts the sensed signals likewise. A
+// fault inert in the configuration (fault_acts_in) is not applied at all.
 
 #include <array>
 #include <optional>
@@ -20,12 +22,21 @@ inline constexpr std::size_t kMaxRunFaults = 64;
 
 class FaultInjector : public LandingHooks {
 public:
+    /// A fault of the run, as the injector tracks it.
+    struct ActiveFault {
+        const FaultSpec* spec;
+        long onset_tick;              ///< the first tick at or after the onset
+        double held_reading = 0.0;    ///< a sensor's last reading before the onset
+    };
+    /// Storage for the faults of one run, owned by whoever runs it (run.h's RunLanding).
+    using Storage = std::array<ActiveFault, kMaxRunFaults>;
+
     /// `plant` supplies the monitor's and backup sources' parameters; `period_s` is the
-    /// tick. `faults` must outlive the injector. Allocates nothing (a run allocates
-    /// nothing once its workspace is set up); InputError beyond kMaxRunFaults faults.
+    /// tick. `faults` and `storage` must outlive the injector. Allocates nothing (a run
+    /// allocates nothing once its workspace is set up); InputError beyond kMaxRunFaults faults.
     FaultInjector(const Parameters& plant, Configuration configuration, std::span<const FaultSpec> faults,
-                  double period_s);
-    FaultInjector(const FaultInjector&) = delete;  // faults_ views its own storage_
+                  double period_s, Storage& storage);
+    FaultInjector(const FaultInjector&) = delete;
     FaultInjector& operator=(const FaultInjector&) = delete;
 
     SensedSignals sense(long tick, double time_s, const State& y) override;
@@ -35,21 +46,16 @@ public:
     std::optional<double> monitor_trip_time_s() const { return monitor_.trip_time_s(); }
 
 private:
-    struct ActiveFault {
-        const FaultSpec* spec;
-        long onset_tick;              ///< the first tick at or after the onset
-        double stuck_reading = 0.0;   ///< a stuck sensor's held value
-    };
-
     bool active(const ActiveFault& fault, long tick) const { return tick >= fault.onset_tick; }
-    bool any_active(FaultKind kind, long tick) const;
     /// A sensor fault's reading from the (possibly already corrupted) `reading`.
     double corrupt(ActiveFault& fault, long tick, double reading) const;
+    /// The configuration's backup source this tick: a motor or the central line.
+    void set_backup_source(double time_s, const State& y, const SensedSignals& sensed, const ControllerCommand& command,
+                           PlantModifiers& modifiers);
 
     const Parameters& plant_;
     Configuration configuration_;
-    std::array<ActiveFault, kMaxRunFaults> storage_{};
-    std::span<ActiveFault> faults_;   ///< the run's faults, in storage_
+    std::span<ActiveFault> faults_;   ///< the run's faults that act in the configuration, in the storage
     SupplyMonitor monitor_;
 };
 

@@ -73,7 +73,7 @@ void set_fault_parameter(FaultSpec& fault, std::string_view key, std::string_vie
 
 void validate_fault(const FaultSpec& fault, const InputLocation& where) {
     const FaultInfo& info = fault.info();
-    if (info.latent && fault.onset_s != 0.0)
+    if (info.latent() && fault.onset_s != 0.0)
         throw fault_error(where, info, "is latent (present from touchdown) and takes no onset");
     if (!(fault.onset_s >= 0.0 && fault.onset_s <= 1e6))
         throw fault_error(where, info, "onset " + shortest_text(fault.onset_s) + " s out of range: allowed range [0, 1e6] s");
@@ -121,7 +121,7 @@ FaultSpec parse_fault_spec(std::string_view spec) {
     if (!info->modes.empty() && !mode_given)
         throw fault_error(where, *info, "needs mode=... (modes: " + mode_list(*info) + ")");
     if (!onset_text.empty() || spec.find('@') != std::string_view::npos) {
-        if (info->latent) throw fault_error(where, *info, "is latent (present from touchdown) and takes no onset");
+        if (info->latent()) throw fault_error(where, *info, "is latent (present from touchdown) and takes no onset");
         fault.onset_s = parse_number(onset_text, where);
     }
     validate_fault(fault, where);

@@ -7,17 +7,15 @@ namespace isbs {
 Parameters prepare_plant(const RunSpec& spec) {
     Parameters plant = spec.plant;
     if (!spec.runway.empty()) plant.runway = require_runway_condition(spec.runway, "runway").coefficients;
-    for (const FaultSpec& fault : spec.faults) {
-        if (fault.kind == FaultKind::pump_wear) plant.pump.eta_volumetric *= 1.0 - fault.severity[0];
-        if (fault.kind == FaultKind::accumulator_precharge_loss) plant.accumulator.precharge_pa *= 1.0 - fault.severity[0];
-    }
+    for (const FaultSpec& fault : spec.faults)
+        if (const auto edit = fault.info().effect.edit_plant) edit(plant, fault);
     return plant;
 }
 
 void RunLanding::start(const RunSpec& spec, Configuration configuration, double period_s) {
     injector_.reset();
     plant_ = prepare_plant(spec);
-    injector_.emplace(plant_, configuration, spec.faults, period_s);
+    injector_.emplace(plant_, configuration, spec.faults, period_s, active_faults_);
 }
 
 RunOutcome simulate_run(const RunSpec& spec, const ControllerDesign& design, const IntegratorSettings& settings,

@@ -27,7 +27,7 @@ struct RunOutcome {
 };
 
 /// The true plant of a run: the runway condition's coefficients and the latent
-/// faults (pump wear, precharge loss) applied to `spec.plant`.
+/// faults' plant edits (FaultEffect::edit_plant) applied to `spec.plant`.
 Parameters prepare_plant(const RunSpec& spec);
 
 /// One run's true plant and fault injector in reusable storage (simulate_run's, or a
@@ -46,6 +46,7 @@ public:
 
 private:
     Parameters plant_{};
+    FaultInjector::Storage active_faults_{};
     std::optional<FaultInjector> injector_;
 };
 
