@@ -12,7 +12,7 @@
 #include "parameter_table.h"
 #include "runway_conditions.h"
 #include "text.h"
-#include "toml_depth.h"
+#include "toml_input.h"
 
 namespace isbs {
 
@@ -59,7 +59,7 @@ void check_shape(const Context& context, const toml::table& root) {
 const toml::node& required(const Context& context, const toml::table& table, const std::string& prefix,
                            const char* key) {
     if (const toml::node* node = table.get(key)) return *node;
-    throw InputError({context.file, static_cast<int>(table.source().begin.line), prefix + "." + key},
+    throw InputError(toml_location(context.file, table, prefix + "." + key),
                      "missing (required)");
 }
 
@@ -219,9 +219,8 @@ void read_scenario(const Context& context, const toml::table& t, Campaign& c) {
 void read_set(const Context& context, const toml::table& set, Campaign& c) {
     for (const auto& [key, node] : set) {
         const std::string k(key.str());
-        const InputLocation where = at(context, node, "set." + k);
-        require_parameter(k, where);
-        set_parameter(c.scenario.parameters, k, number(context, node, "set." + k), where);
+        require_parameter(k, at(context, key, "set." + k));
+        set_parameter(c.scenario.parameters, k, number(context, node, "set." + k), at(context, node, "set." + k));
     }
 }
 
@@ -242,12 +241,12 @@ void read_inputs(const Context& context, const toml::table& inputs, Campaign& c)
                 }
             }
         } else {
-            const ParameterInfo& info = require_parameter(k, at(context, node, full));
+            const ParameterInfo& info = require_parameter(k, at(context, key, full));
             if (input.distribution.kind == DistributionKind::categorical)
                 throw InputError(at(context, node, full), "a numeric parameter needs a numeric distribution");
             check_support(context, node, full, input.distribution, info.min_value, info.max_value, info.unit);
             const Distribution& d = input.distribution;
-            if (info.whole_number && !(d.kind == DistributionKind::fixed && d.value == std::floor(d.value)))
+            if (info.kind == ParameterKind::count && !(d.kind == DistributionKind::fixed && d.value == std::floor(d.value)))
                 throw InputError(at(context, node, full),
                                  "takes whole numbers (" + std::string(info.unit) + "): give a fixed whole value");
         }
@@ -276,7 +275,7 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
         for (const auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
         const std::string why = key.str() == "onset_s" ? " is latent (present from touchdown) and takes no onset; "
                                                        : " has no key '" + std::string(key.str()) + "'; ";
-        throw InputError(at(context, node, prefix + "." + std::string(key.str())), id + why + "allowed: " + list);
+        throw InputError(at(context, key, prefix + "." + std::string(key.str())), id + why + "allowed: " + list);
     }
 
     CampaignFault fault;
@@ -333,7 +332,7 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
                     check_support(context, *node, prefix + ".value", value, m.min_value, m.max_value, m.value_unit);
             }
         } else if (any_valued) {
-            throw InputError({context.file, static_cast<int>(t.source().begin.line), prefix + ".value"},
+            throw InputError(toml_location(context.file, t, prefix + ".value"),
                              "missing (required for mode bias or scale)");
         }
         fault.parameters.push_back({"value", value});
@@ -364,7 +363,7 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
     if (const toml::node* node = t.get("max")) criterion.max = number(context, *node, prefix + ".max");
     if (const toml::node* node = t.get("min")) criterion.min = number(context, *node, prefix + ".min");
     if (!criterion.max && !criterion.min)
-        throw InputError({context.file, criterion.line, prefix + ".max"}, "a criterion needs max, min or both");
+        throw InputError(at(context, t, prefix + ".max"), "a criterion needs max, min or both");
     if (criterion.max && criterion.min && *criterion.min > *criterion.max)
         throw InputError(at(context, *t.get("min"), prefix + ".min"), "min is above max");
     if (probability)
@@ -427,14 +426,7 @@ std::string_view mode_name(CampaignMode mode) {
 
 Campaign parse_campaign(const std::string& text_bytes, const std::string& path) {
     const Context context{path};
-    toml::table root;
-    try {
-        check_toml_depth(text_bytes, path);
-        root = toml::parse(text_bytes, path);
-    } catch (const toml::parse_error& error) {
-        throw InputError({path, static_cast<int>(error.source().begin.line), ""},
-                         "TOML syntax error: " + std::string(error.description()));
-    }
+    const toml::table root = parse_toml(text_bytes, path);
     check_shape(context, root);
 
     Campaign c;

@@ -4,6 +4,8 @@
 #include <vector>
 #include <limits>
 
+#include "toml_input.h"
+
 namespace isbs::campaign_toml {
 namespace {
 
@@ -18,7 +20,11 @@ std::string list(std::initializer_list<std::string_view> names) {
 }  // namespace
 
 InputLocation at(const Context& context, const toml::node& node, const std::string& key) {
-    return {context.file, static_cast<int>(node.source().begin.line), key};
+    return toml_location(context.file, node, key);
+}
+
+InputLocation at(const Context& context, const toml::key& key, const std::string& name) {
+    return toml_location(context.file, key, name);
 }
 
 double number(const Context& context, const toml::node& node, const std::string& key) {
@@ -53,7 +59,7 @@ void check_keys(const Context& context, const toml::table& table, const std::str
         for (const auto a : allowed) known = known || key.str() == a;
         if (known) continue;
         const std::string full = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-        throw InputError(at(context, node, full), "unknown key (allowed: " + list(allowed) + ")");
+        throw InputError(at(context, key, full), "unknown key (allowed: " + list(allowed) + ")");
     }
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for reading TOML nodes into campaign values with file:line:key errors.
+// Helpers for reading TOML nodes into campaign values with file:line:column: key errors.
 
 #include <string>
 
@@ -14,7 +14,10 @@ struct Context {
     std::string file;
 };
 
+/// Where a value stands (file, line, column), read as `key`.
 InputLocation at(const Context& context, const toml::node& node, const std::string& key);
+/// Where a key stands: for errors about the key itself (unknown, not allowed here).
+InputLocation at(const Context& context, const toml::key& key, const std::string& name);
 
 /// The node as a number (integer or float), else "expected a number".
 double number(const Context& context, const toml::node& node, const std::string& key);

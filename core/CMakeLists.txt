@@ -26,6 +26,7 @@ add_library(isbs_core
   stop_distance_bound.cpp
   text.cpp
   toml_depth.cpp
+  toml_input.cpp
   trace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 add_library(isbs::core ALIAS isbs_core)

@@ -8,18 +8,12 @@ namespace isbs {
 InputError::InputError(InputLocation where, const std::string& message)
     : std::runtime_error(format(where, message)), where_(std::move(where)), message_(message) {}
 
-InputError InputError::at(const std::string& file, int line) const {
-    InputLocation where = where_;
-    where.file = file;
-    where.line = line;
-    return InputError(where, message_);
-}
-
 std::string InputError::format(const InputLocation& where, const std::string& message) {
     std::string text;
     if (!where.file.empty()) {
         text += where.file;
         if (where.line > 0) text += ":" + std::to_string(where.line);
+        if (where.line > 0 && where.column > 0) text += ":" + std::to_string(where.column);
         text += ": ";
     }
     if (!where.key.empty()) text += where.key + ": ";

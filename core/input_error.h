@@ -12,6 +12,7 @@ struct InputLocation {
     std::string file;   ///< empty: the command line
     int line = 0;       ///< 0: unknown
     std::string key;    ///< parameter key or option name, may be empty
+    int column = 0;     ///< on `line`, from 1; 0: unknown
 };
 
 class InputError : public std::runtime_error {
@@ -20,9 +21,6 @@ public:
 
     const InputLocation& where() const { return where_; }
     const std::string& message() const { return message_; }
-
-    /// The same error with a file (and line) attached, as it travels up.
-    InputError at(const std::string& file, int line) const;
 
 private:
     static std::string format(const InputLocation& where, const std::string& message);

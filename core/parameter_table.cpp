@@ -119,7 +119,7 @@ const std::array kTable = {
 
     ParameterInfo{"solver.rtol", "-", 1e-2, 1e-12, 0.5, "integrator relative tolerance", ISBS_FIELD(solver.rtol)},
     ParameterInfo{"solver.atol_fraction", "-", 1e-3, 1e-15, 1, "absolute tolerance as a fraction of each state's scale", ISBS_FIELD(solver.atol_fraction)},
-    ParameterInfo{"solver.jacobian_max_age", "steps", 20, 1, 1e6, "steps a Jacobian and its factorisation are reused for", ISBS_FIELD(solver.jacobian_max_age), true},
+    ParameterInfo{"solver.jacobian_max_age", "steps", 20, 1, 1e6, "steps a Jacobian and its factorisation are reused for", ISBS_FIELD(solver.jacobian_max_age), ParameterKind::count},
 };
 // clang-format on
 
@@ -196,7 +196,7 @@ void set_parameter(Parameters& p, std::string_view key, double value, const Inpu
         at.key = std::string(key);
         throw InputError(at, "value " + shortest_text(value) + " out of range: " + range_text(info));
     }
-    if (info.whole_number && value != std::floor(value)) {
+    if (info.kind == ParameterKind::count && value != std::floor(value)) {
         InputLocation at = where;
         at.key = std::string(key);
         throw InputError(at, "value " + shortest_text(value) + " is not a whole number (" + std::string(info.unit) + ")");

@@ -12,6 +12,10 @@
 
 namespace isbs {
 
+/// What values a parameter takes: any real number in its range, or a count (a whole
+/// number: 2.5 is refused). No parameter is a signed integer.
+enum class ParameterKind { real, count };
+
 struct ParameterInfo {
     std::string_view key;
     std::string_view unit;        ///< "-" for dimensionless
@@ -20,7 +24,7 @@ struct ParameterInfo {
     double max_value;
     std::string_view doc;
     double& (*field)(Parameters&);
-    bool whole_number = false;    ///< takes whole numbers only (a count)
+    ParameterKind kind = ParameterKind::real;
 
     double get(const Parameters& p) const { return field(const_cast<Parameters&>(p)); }
 };

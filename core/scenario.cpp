@@ -11,28 +11,27 @@
 #include <toml++/toml.h>
 
 #include "builtin_scenarios.h"
-#include "toml_depth.h"
+#include "toml_input.h"
 #include "input_error.h"
 #include "parameter_table.h"
 
 namespace isbs {
 namespace {
 
-int line_of(const toml::node& node) { return static_cast<int>(node.source().begin.line); }
-
 /// Sets every numeric leaf under `table` as the parameter named by its dotted path.
 void apply_table(const toml::table& table, const std::string& prefix, Parameters& p, const std::string& source) {
     for (const auto& [key, node] : table) {
         const std::string path = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-        const InputLocation where{source, line_of(node), path};
         if (const toml::table* inner = node.as_table()) {
             apply_table(*inner, path, p, source);
-        } else if (const auto value = node.value<double>(); value && (node.is_floating_point() || node.is_integer())) {
-            set_parameter(p, path, *value, where);
-        } else {
-            require_parameter(path, where);  // an unknown key is reported as such
-            throw InputError(where, "expected a number");
+            continue;
         }
+        require_parameter(path, toml_location(source, key, path));  // an unknown key is reported at the key
+        const InputLocation where = toml_location(source, node, path);
+        if (const auto value = node.value<double>(); value && (node.is_floating_point() || node.is_integer()))
+            set_parameter(p, path, *value, where);
+        else
+            throw InputError(where, "expected a number");
     }
 }
 
@@ -63,20 +62,13 @@ std::vector<std::string> builtin_scenario_names() {
 }
 
 Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
-    toml::table root;
-    try {
-        check_toml_depth(toml_text, source);
-        root = toml::parse(toml_text, source);
-    } catch (const toml::parse_error& error) {
-        throw InputError({source, static_cast<int>(error.source().begin.line), ""},
-                         "TOML syntax error: " + std::string(error.description()));
-    }
+    const toml::table root = parse_toml(toml_text, source);
     Scenario scenario;
     scenario.source = source;
     scenario.parameters = default_parameters();
     toml::table parameters;
     for (const auto& [key, node] : root) {
-        const InputLocation where{source, line_of(node), std::string(key.str())};
+        const InputLocation where = toml_location(source, node, std::string(key.str()));
         if (key.str() == "name" || key.str() == "description") {
             const auto text = node.value<std::string>();
             if (!text) throw InputError(where, "expected a string");
@@ -84,7 +76,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
         } else if (node.is_table()) {
             apply_table(*node.as_table(), std::string(key.str()), scenario.parameters, source);
         } else {
-            require_parameter(key.str(), where);
+            require_parameter(key.str(), toml_location(source, key, std::string(key.str())));
             throw InputError(where, "expected a table of parameters, e.g. [aircraft] mass = 6000.0");
         }
     }

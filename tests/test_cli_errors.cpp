@@ -52,12 +52,12 @@ TEST_CASE("cli: an unreadable scenario file is named", "[cli][errors]") {
     check_error("simulate --scenario " + dir, "isbs: error: " + dir + ": a folder, not a file");
 }
 
-TEST_CASE("cli: an error inside a scenario file names file and line", "[cli][errors]") {
+TEST_CASE("cli: an error inside a scenario file names file, line and column", "[cli][errors]") {
     const std::string dir = isbs::test::make_temp_dir();
     std::ofstream(dir + "/bad.toml") << "name = \"bad\"\n[wheel]\nradius = 0\n";
     const auto run = run_isbs("simulate --scenario bad.toml", dir);
     CHECK(run.exit_code == 2);
-    CHECK_THAT(run.err, Catch::Contains("bad.toml:3: wheel.radius: value 0 out of range: allowed range [0.01, 10] m"));
+    CHECK_THAT(run.err, Catch::Contains("bad.toml:3:10: wheel.radius: value 0 out of range: allowed range [0.01, 10] m"));
 }
 
 TEST_CASE("cli: unknown options and subcommands are usage errors", "[cli][errors]") {

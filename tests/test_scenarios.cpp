@@ -57,16 +57,17 @@ TEST_CASE("a scenario file sets nested and dotted keys", "[scenario]") {
     CHECK(s.parameters.pump.set_pressure_pa == 20e6);
 }
 
-TEST_CASE("scenario file errors name the file, line and key", "[scenario][errors]") {
+TEST_CASE("scenario file errors name the file, line, column and key", "[scenario][errors]") {
+    // An unknown key is reported at the key, a bad value at the value.
     CHECK(message_of("name = \"x\"\n[aircraft]\nmas = 6000\n") ==
-          "my.toml:3: aircraft.mas: unknown parameter key (did you mean 'aircraft.mass'? `isbs params` lists them all)");
+          "my.toml:3:1: aircraft.mas: unknown parameter key (did you mean 'aircraft.mass'? `isbs params` lists them all)");
     CHECK(message_of("name = \"x\"\n[aircraft]\nmass = -1\n") ==
-          "my.toml:3: aircraft.mass: value -1 out of range: allowed range [1, 1e+06] kg");
-    CHECK(message_of("name = \"x\"\n[aircraft]\nmass = \"heavy\"\n") == "my.toml:3: aircraft.mass: expected a number");
+          "my.toml:3:8: aircraft.mass: value -1 out of range: allowed range [1, 1e+06] kg");
+    CHECK(message_of("name = \"x\"\n[aircraft]\nmass = \"heavy\"\n") == "my.toml:3:8: aircraft.mass: expected a number");
     CHECK(message_of("name = \"x\"\nmass = 3\n") ==
-          "my.toml:2: mass: unknown parameter key (did you mean 'aircraft.mass'? `isbs params` lists them all)");
+          "my.toml:2:1: mass: unknown parameter key (did you mean 'aircraft.mass'? `isbs params` lists them all)");
     CHECK(message_of("[aircraft]\nmass = 6000\n") == "my.toml:1: name: a scenario needs a name");
-    CHECK_THAT(message_of("name = \"x\"\n[aircraft\n"), Catch::StartsWith("my.toml:2: TOML syntax error"));
+    CHECK_THAT(message_of("name = \"x\"\n[aircraft\n"), Catch::StartsWith("my.toml:2:10: TOML syntax error"));
 }
 
 TEST_CASE("an unknown scenario lists the built-ins", "[scenario][errors]") {
