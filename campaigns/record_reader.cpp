@@ -61,7 +61,7 @@ bool RecordChecker::read(std::span<const double> slot, const SlotAddress& addres
     return true;
 }
 
-void for_each_record(const Campaign& campaign, const RecordStore& store, long units_done,
+void for_each_record(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end,
                      const std::function<void(const RunRecord&)>& visit) {
     const RecordChecker checker(campaign);
     const RecordCodec& codec = checker.codec();
@@ -70,29 +70,48 @@ void for_each_record(const Campaign& campaign, const RecordStore& store, long un
     const auto strata = static_cast<int>(all_strata.size());
     const auto configurations = campaign.configurations.size();
     std::vector<double> slots(codec.length() * configurations);
-    // Stratified twins: the no-fault stratum (read first) in the same run and configuration.
-    std::vector<TwinOutcome> no_fault_stratum;
-    if (campaign.mode == CampaignMode::stratified)
-        no_fault_stratum.resize(static_cast<std::size_t>(layout.runs_within(0, units_done)) * configurations);
     RunRecord record;
+    const auto read = [&](const std::vector<double>& from, int s, long run, std::size_t c, RunRecord& into) {
+        const std::span<const double> slot(from.data() + c * codec.length(), codec.length());
+        if (!checker.read(slot, {store.name(), s, run, static_cast<int>(c)}, into))
+            throw InputError({store.name(), 0, ""}, "lacks run " + std::to_string(run) + " of stratum " +
+                                                     all_strata[static_cast<std::size_t>(s)].label);
+    };
+    // Stratified twins: the no-fault stratum's landing in the same run and configuration,
+    // kept for the range's own no-fault runs (read first) and read where a run lies before them.
+    const bool stratified = campaign.mode == CampaignMode::stratified;
+    const long first_no_fault = layout.runs_within(0, units_begin);
+    std::vector<TwinOutcome> no_fault_stratum;
+    if (stratified)
+        no_fault_stratum.resize(static_cast<std::size_t>(layout.runs_within(0, units_end) - first_no_fault) *
+                                configurations);
+    RunRecord earlier;
+    std::vector<double> earlier_slots(slots.size());
+    const auto twin_of = [&](long run, std::size_t c) {
+        if (run >= first_no_fault) return no_fault_stratum[static_cast<std::size_t>(run - first_no_fault) * configurations + c];
+        store.read_many(layout.slot(0, run, 0), configurations, earlier_slots);
+        read(earlier_slots, 0, run, c, earlier);
+        return TwinOutcome{TwinSource::no_fault_stratum, earlier.landing.status, earlier.landing.stop_distance_m, 0};
+    };
     for (int s = 0; s < strata; ++s) {
-        for (long run = 0; run < layout.runs_within(s, units_done); ++run) {
+        for (long run = layout.runs_within(s, units_begin); run < layout.runs_within(s, units_end); ++run) {
             store.read_many(layout.slot(s, run, 0), configurations, slots);
             for (std::size_t c = 0; c < configurations; ++c) {
-                const std::span<const double> slot(slots.data() + c * codec.length(), codec.length());
-                if (!checker.read(slot, {store.name(), s, run, static_cast<int>(c)}, record))
-                    throw InputError({store.name(), 0, ""}, "lacks run " + std::to_string(run) + " of stratum " +
-                                                                     all_strata[static_cast<std::size_t>(s)].label);
-                if (!no_fault_stratum.empty()) {
-                    TwinOutcome& twin = no_fault_stratum[static_cast<std::size_t>(run) * configurations + c];
-                    if (s == 0) twin = {TwinSource::no_fault_stratum, record.landing.status,
-                                        record.landing.stop_distance_m, 0};
-                    else if (record.twin.source == TwinSource::no_fault_stratum) record.twin = twin;
-                }
+                read(slots, s, run, c, record);
+                if (stratified && s == 0)
+                    no_fault_stratum[static_cast<std::size_t>(run - first_no_fault) * configurations + c] = {
+                        TwinSource::no_fault_stratum, record.landing.status, record.landing.stop_distance_m, 0};
+                else if (stratified && record.twin.source == TwinSource::no_fault_stratum)
+                    record.twin = twin_of(run, c);
                 visit(record);
             }
         }
     }
+}
+
+void for_each_record(const Campaign& campaign, const RecordStore& store, long units_done,
+                     const std::function<void(const RunRecord&)>& visit) {
+    for_each_record(campaign, store, 0, units_done, visit);
 }
 
 }  // namespace isbs

@@ -51,10 +51,14 @@ private:
     std::vector<std::pair<double, double>> input_ranges_;  ///< per input: [low, high] (runway: category indices)
 };
 
-/// Calls `visit` for every record done after `units_done` progress units (record_layout.h)
-/// in index order: stratum by stratum, run by run, configuration by configuration, with
-/// the stratified twins filled in from the no-fault stratum; InputError naming the
+/// Calls `visit` for every record of progress units [units_begin, units_end)
+/// (record_layout.h) in index order: stratum by stratum, run by run, configuration by
+/// configuration, with the stratified twins filled in from the no-fault stratum (read
+/// from before the range where a stratum's runs there need it); InputError naming the
 /// first missing or corrupt record.
+void for_each_record(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end,
+                     const std::function<void(const RunRecord&)>& visit);
+/// Every record done after `units_done` units: for_each_record over [0, units_done).
 void for_each_record(const Campaign& campaign, const RecordStore& store, long units_done,
                      const std::function<void(const RunRecord&)>& visit);
 

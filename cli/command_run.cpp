@@ -109,11 +109,12 @@ int run_run(const RunOptions& options) {
         engine.run_end = shard->run_end;
     }
     const auto started = std::chrono::steady_clock::now();
+    OverrunHalfWidth overrun_half_width(campaign);
     if (campaign.max_wall_time_s || campaign.target_half_width) engine.stop_after_block = [&](long runs_done) {
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         if (campaign.max_wall_time_s && elapsed >= *campaign.max_wall_time_s) return true;
         return campaign.target_half_width &&
-               overrun_half_width(campaign, checkpoint, runs_done) <= *campaign.target_half_width;
+               overrun_half_width.after(checkpoint, runs_done) <= *campaign.target_half_width;
     };
 
     const std::string started_utc = utc_now();

@@ -24,9 +24,9 @@ double scope_mass(const Campaign& campaign, const CombinationScope& scope) {
 
 }  // namespace
 
-std::vector<Rows> read_rows(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end) {
     std::vector<Rows> rows(campaign.configurations.size());
-    for_each_record(campaign, checkpoint, runs_done, [&](const RunRecord& r) {
+    for_each_record(campaign, store, units_begin, units_end, [&](const RunRecord& r) {
         std::uint64_t mask = 0;
         for (std::size_t i = 0; i < r.faults.size(); ++i)
             if (r.faults[i].present) mask |= std::uint64_t{1} << i;
@@ -39,6 +39,10 @@ std::vector<Rows> read_rows(const Campaign& campaign, const Checkpoint& checkpoi
              r.landing.integrator.accepted_steps, mask, r.landing.status});
     });
     return rows;
+}
+
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long runs_done) {
+    return read_rows(campaign, store, 0, runs_done);
 }
 
 std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
@@ -64,35 +68,81 @@ CombinationScope acting_combinations(const Campaign& campaign, Configuration con
     return {false, acting_faults(campaign, configuration)};
 }
 
+EventTally::EventTally(const Campaign& campaign, const std::vector<Stratum>& strata, RowPredicate event,
+                       CombinationScope scope)
+    : campaign_(campaign), event_(std::move(event)), scope_(scope) {
+    if (campaign.mode != CampaignMode::stratified) return;
+    stratum_index_.assign(strata.size(), -1);
+    for (std::size_t s = 0; s < strata.size(); ++s) {
+        if (!scope.contains(strata[s].mask)) continue;
+        stratum_index_[s] = static_cast<long>(counts_.size());
+        counts_.push_back({strata[s].mask, strata[s].weight, 0, 0});
+    }
+}
+
+void EventTally::add(const Row& row) {
+    ++trials_;
+    if (!scope_.contains(row.fault_mask)) return;
+    const bool event = event_(row);
+    events_ += event ? 1 : 0;
+    CombinationCount* count = nullptr;
+    if (campaign_.mode == CampaignMode::stratified) {
+        const long k = stratum_index_[static_cast<std::size_t>(row.stratum)];
+        if (k < 0) return;
+        count = &counts_[static_cast<std::size_t>(k)];
+    } else {
+        auto [it, fresh] = by_mask_.try_emplace(row.fault_mask, CombinationCount{row.fault_mask, 0.0, 0, 0});
+        if (fresh) it->second.weight = combination_probability(campaign_, row.fault_mask);
+        count = &it->second;
+    }
+    ++count->trials;
+    count->events += event ? 1 : 0;
+}
+
+std::vector<CombinationCount> EventTally::counts() const {
+    if (campaign_.mode == CampaignMode::stratified) return counts_;
+    std::vector<CombinationCount> counts;
+    for (const auto& [mask, count] : by_mask_) counts.push_back(count);
+    return counts;
+}
+
+ProbabilityEstimate EventTally::estimate(double confidence) const {
+    ProbabilityEstimate e;
+    e.confidence = confidence;
+    e.events = events_;
+    e.trials = trials_;
+    if (scope_mass(campaign_, scope_) == 0.0) {
+        // No combination the event can occur in: exactly 0, whatever the mode.
+        e.ci_low = e.ci_high = 0.0;
+        e.method = "structural zero: no fault combination it can occur in (no campaign fault acts here)";
+        return e;
+    }
+    if (campaign_.mode == CampaignMode::monte_carlo) {
+        const Interval ci = clopper_pearson(e.events, e.trials, confidence);
+        e.probability = e.trials > 0 ? static_cast<double>(e.events) / static_cast<double>(e.trials) : 0.0;
+        e.ci_low = ci.low;
+        e.ci_high = ci.high;
+        e.method = "Clopper-Pearson";
+        return e;
+    }
+    // Stratified, or importance sampling grouped by fault combination: Σ w_s k_s / n_s
+    // with Bonferroni-combined Clopper–Pearson bounds (STATISTICS.md).
+    const StratifiedEstimate estimate = combination_estimate(campaign_, counts(), scope_, confidence);
+    e.probability = estimate.estimate;
+    e.ci_low = estimate.low;
+    e.ci_high = estimate.high;
+    e.method = campaign_.mode == CampaignMode::stratified
+                   ? "stratified, Bonferroni-combined Clopper-Pearson"
+                   : "importance sampling grouped by fault combination, Bonferroni-combined Clopper-Pearson";
+    return e;
+}
+
 std::vector<CombinationCount> combination_counts(const Campaign& campaign, const std::vector<Stratum>& strata,
                                                  const Rows& rows, const RowPredicate& event,
                                                  const CombinationScope& scope) {
-    std::vector<CombinationCount> counts;
-    if (campaign.mode == CampaignMode::stratified) {
-        std::vector<long> index(strata.size(), -1);
-        for (std::size_t s = 0; s < strata.size(); ++s) {
-            if (!scope.contains(strata[s].mask)) continue;
-            index[s] = static_cast<long>(counts.size());
-            counts.push_back({strata[s].mask, strata[s].weight, 0, 0});
-        }
-        for (const Row& row : rows) {
-            const long k = index[static_cast<std::size_t>(row.stratum)];
-            if (k < 0) continue;
-            ++counts[static_cast<std::size_t>(k)].trials;
-            counts[static_cast<std::size_t>(k)].events += event(row) ? 1 : 0;
-        }
-        return counts;
-    }
-    std::map<std::uint64_t, CombinationCount> groups;
-    for (const Row& row : rows) {
-        if (!scope.contains(row.fault_mask)) continue;
-        auto [it, fresh] = groups.try_emplace(row.fault_mask, CombinationCount{row.fault_mask, 0.0, 0, 0});
-        if (fresh) it->second.weight = combination_probability(campaign, row.fault_mask);
-        ++it->second.trials;
-        it->second.events += event(row) ? 1 : 0;
-    }
-    for (const auto& [mask, count] : groups) counts.push_back(count);
-    return counts;
+    EventTally tally(campaign, strata, event, scope);
+    tally.add(rows);
+    return tally.counts();
 }
 
 double unsampled_mass(const Campaign& campaign, const std::vector<CombinationCount>& counts,
@@ -112,48 +162,19 @@ StratifiedEstimate combination_estimate(const Campaign& campaign, const std::vec
 
 ProbabilityEstimate event_probability(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
                                       double confidence, const RowPredicate& event, const CombinationScope& scope) {
-    ProbabilityEstimate e;
-    e.confidence = confidence;
-    const auto counted = [&](const Row& row) { return scope.contains(row.fault_mask) && event(row); };
-    for (const Row& row : rows) e.events += counted(row) ? 1 : 0;
-    e.trials = static_cast<long>(rows.size());
-
-    if (scope_mass(campaign, scope) == 0.0) {
-        // No combination the event can occur in: exactly 0, whatever the mode.
-        e.ci_low = e.ci_high = 0.0;
-        e.method = "structural zero: no fault combination it can occur in (no campaign fault acts here)";
-        return e;
-    }
-    if (campaign.mode == CampaignMode::monte_carlo) {
-        const Interval ci = clopper_pearson(e.events, e.trials, confidence);
-        e.probability = e.trials > 0 ? static_cast<double>(e.events) / static_cast<double>(e.trials) : 0.0;
-        e.ci_low = ci.low;
-        e.ci_high = ci.high;
-        e.method = "Clopper-Pearson";
-        return e;
-    }
-
-    // Stratified, or importance sampling grouped by fault combination: Σ w_s k_s / n_s
-    // with Bonferroni-combined Clopper–Pearson bounds (STATISTICS.md).
-    const StratifiedEstimate estimate =
-        combination_estimate(campaign, combination_counts(campaign, strata, rows, event, scope), scope, confidence);
-    e.probability = estimate.estimate;
-    e.ci_low = estimate.low;
-    e.ci_high = estimate.high;
-    if (campaign.mode == CampaignMode::stratified) {
-        e.method = "stratified, Bonferroni-combined Clopper-Pearson";
-        return e;
-    }
+    EventTally tally(campaign, strata, event, scope);
+    tally.add(rows);
+    ProbabilityEstimate e = tally.estimate(confidence);
+    if (campaign.mode != CampaignMode::importance || scope_mass(campaign, scope) == 0.0) return e;
     std::vector<double> ratios;
     std::vector<std::uint8_t> flags;
     for (const Row& row : rows) {
         ratios.push_back(row.weight);
-        flags.push_back(counted(row) ? 1 : 0);
+        flags.push_back(scope.contains(row.fault_mask) && event(row) ? 1 : 0);
     }
     const WeightedEstimate weighted = weighted_estimate(ratios, flags);
     e.weighted_estimate = weighted.estimate;
     e.effective_sample_size = weighted.effective_sample_size;
-    e.method = "importance sampling grouped by fault combination, Bonferroni-combined Clopper-Pearson";
     return e;
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,8 +54,10 @@ struct Row {
 using Rows = std::vector<Row>;
 using RowPredicate = std::function<bool(const Row&)>;
 
-/// The rows of every configuration, in index order.
-std::vector<Rows> read_rows(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
+/// The rows of every configuration, in index order: of progress units [units_begin,
+/// units_end), or all done after `runs_done` units.
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end);
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long runs_done);
 
 /// Statistical weight of each row: w_s / n_s (stratified), L / n (importance), 1 / n.
 std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
@@ -84,9 +87,35 @@ struct CombinationCount {
     long trials;
 };
 
-/// The combinations in scope with their counts of `event`: the strata (stratified
-/// mode, every one in scope, also without runs), or the combinations the rows hold,
-/// by mask (the other modes).
+/// The counts of one event by fault combination in scope: the strata (stratified mode,
+/// every one in scope, also without runs), or the combinations the rows hold, by mask
+/// (the other modes). Rows can be added block by block (the stopping rule adds each
+/// block's, in O(block)); the counts are integers, the same however the rows came.
+class EventTally {
+public:
+    EventTally(const Campaign& campaign, const std::vector<Stratum>& strata, RowPredicate event,
+               CombinationScope scope);
+
+    void add(const Row& row);
+    void add(const Rows& rows) {
+        for (const Row& row : rows) add(row);
+    }
+    std::vector<CombinationCount> counts() const;
+    /// P(event) per landing with its interval (event_probability's, without the
+    /// importance-weighted estimate, which needs every row).
+    ProbabilityEstimate estimate(double confidence) const;
+
+private:
+    const Campaign& campaign_;
+    RowPredicate event_;
+    CombinationScope scope_;
+    long events_ = 0, trials_ = 0;
+    std::vector<long> stratum_index_;                      ///< stratified: stratum → counts_ index, −1 out of scope
+    std::vector<CombinationCount> counts_;                 ///< stratified: by stratum
+    std::map<std::uint64_t, CombinationCount> by_mask_;    ///< the other modes
+};
+
+/// The combinations in scope with their counts of `event` in `rows` (EventTally).
 std::vector<CombinationCount> combination_counts(const Campaign& campaign, const std::vector<Stratum>& strata,
                                                  const Rows& rows, const RowPredicate& event,
                                                  const CombinationScope& scope);

@@ -267,14 +267,18 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoin
     return result;
 }
 
-double overrun_half_width(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
-    // Only the overrun interval (the same estimator as ConfigurationStatistics::overrun),
-    // not the whole statistics: the stopping rule asks this after every block.
-    const std::vector<Stratum> strata = campaign_strata(campaign);
+OverrunHalfWidth::OverrunHalfWidth(const Campaign& campaign) : campaign_(campaign), strata_(campaign_strata(campaign)) {
+    for (std::size_t c = 0; c < campaign.configurations.size(); ++c)
+        tallies_.emplace_back(campaign, strata_, is_overrun_row, every_combination());
+}
+
+double OverrunHalfWidth::after(const RecordStore& store, long runs_done) {
+    const std::vector<Rows> block = read_rows(campaign_, store, units_read_, runs_done);
+    units_read_ = runs_done;
     double widest = 0.0;
-    for (const Rows& rows : read_rows(campaign, checkpoint, runs_done)) {
-        const ProbabilityEstimate overrun =
-            event_probability(campaign, strata, rows, campaign.confidence, is_overrun_row, every_combination());
+    for (std::size_t c = 0; c < tallies_.size(); ++c) {
+        tallies_[c].add(block[c]);
+        const ProbabilityEstimate overrun = tallies_[c].estimate(campaign_.confidence);
         widest = std::max(widest, 0.5 * (overrun.ci_high - overrun.ci_low));
     }
     return widest;

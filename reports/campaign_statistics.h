@@ -122,8 +122,21 @@ struct CampaignStatistics {
 /// Computes everything from the checkpoint's runs [0, runs_done).
 CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
 
-/// The overrun probability's interval half-width so far (for the stopping rule):
-/// the widest over the configurations.
-double overrun_half_width(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
+/// The stopping rule's question after each block: the overrun probability's interval
+/// half-width so far, the widest over the configurations (the same estimator as
+/// ConfigurationStatistics::overrun). Each call reads only the rows the blocks since the
+/// last call added, into mergeable tallies (EventTally).
+class OverrunHalfWidth {
+public:
+    explicit OverrunHalfWidth(const Campaign& campaign);
+    /// After `runs_done` progress units are in `store` (never fewer than at the last call).
+    double after(const RecordStore& store, long runs_done);
+
+private:
+    const Campaign& campaign_;
+    std::vector<Stratum> strata_;
+    std::vector<EventTally> tallies_;  ///< per configuration
+    long units_read_ = 0;
+};
 
 }  // namespace isbs

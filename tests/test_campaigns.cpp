@@ -9,9 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "allocation.h"
+#include "campaign_rows.h"
 #include "campaign_test_support.h"
+#include "checkpoint.h"
 #include "sampler.h"
 
 using namespace isbs;
@@ -325,5 +328,49 @@ runway_length_m = 2500
         const double speed = std::stod(rows[i][v]);
         if (speed < 20) break;
         CHECK(std::stod(rows[i][slip]) == Approx((speed - std::stod(rows[i][omega]) * radius_m) / speed).margin(1e-9));
+    }
+}
+
+TEST_CASE("records read range by range equal one pass, twins included, and tallies merged block by block equal one "
+          "tally", "[campaign][stopping]") {
+    // Runs allocated to a target: the strata hold different runs, so a stratum's runs in a
+    // range need no-fault twins from before it.
+    const Campaign campaign = load_campaign(test_campaign("target-allocation.toml"));
+    const std::string path = isbs::test::make_temp_dir() + "/checkpoint.bin";
+    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
+    Checkpoint checkpoint(path, campaign.file_hash, codec.length(), RecordLayout(campaign).slots(), false);
+    EngineOptions options;
+    options.threads = 2;
+    REQUIRE(run_campaign(campaign, checkpoint, options).runs_done == campaign.runs);
+
+    const auto key = [](const Row& r) {
+        return std::tuple(r.stratum, r.run, r.stop_distance_m, r.twin_stop_distance_m, static_cast<int>(r.attribution));
+    };
+    const std::vector<Rows> whole = read_rows(campaign, checkpoint, campaign.runs);
+    const std::vector<Stratum> strata = campaign_strata(campaign);
+    const long cuts[] = {0, campaign.runs / 5, campaign.runs / 2, campaign.runs - 1, campaign.runs};
+    for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
+        INFO("configuration " << c);
+        EventTally merged(campaign, strata, [](const Row& r) { return r.overrun; }, every_combination());
+        std::vector<decltype(key(whole[c][0]))> from_ranges, from_whole;
+        for (std::size_t i = 0; i + 1 < std::size(cuts); ++i) {
+            const Rows block = read_rows(campaign, checkpoint, cuts[i], cuts[i + 1])[c];
+            merged.add(block);
+            for (const Row& r : block) from_ranges.push_back(key(r));
+        }
+        for (const Row& r : whole[c]) from_whole.push_back(key(r));
+        std::sort(from_ranges.begin(), from_ranges.end());
+        std::sort(from_whole.begin(), from_whole.end());
+        CHECK(from_ranges == from_whole);  // NaN-free keys: every run has a twin distance in stratified mode
+
+        EventTally once(campaign, strata, [](const Row& r) { return r.overrun; }, every_combination());
+        once.add(whole[c]);
+        const ProbabilityEstimate a = merged.estimate(campaign.confidence), b = once.estimate(campaign.confidence);
+        CHECK(a.events == b.events);
+        CHECK(a.trials == b.trials);
+        CHECK(a.ci_low == b.ci_low);
+        CHECK(a.ci_high == b.ci_high);
+        CHECK(a.probability == b.probability);
+        CHECK(b.events > 0);  // the comparison is not between two empty tallies
     }
 }
