@@ -12,6 +12,8 @@ add_library(isbs_reports
   quantiles.cpp
   risk.cpp
   runs_csv.cpp
+  svg_axes.cpp
+  svg_geometry.cpp
   svg_plot.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)

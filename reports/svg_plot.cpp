@@ -1,20 +1,26 @@
+// The SVG plots of svg_plot.h: their style, the SVG elements, the layout (header,
+// legend, frame, grid, axes drawn with their ticks), the data drawn in the plot area,
+// and the document that holds it all. Scales and ticks are in svg_axes.h, paths and
+// clipping in svg_geometry.h.
+
 #include "svg_plot.h"
 
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <initializer_list>
-#include <limits>
 #include <string_view>
-#include <tuple>
-#include <utility>
 
+#include "svg_axes.h"
+#include "svg_geometry.h"
 #include "text.h"
 
 namespace isbs {
+
+using namespace svg_detail;
+
 namespace {
 
 // ------------------------------------------------------------------------ style
@@ -47,16 +53,8 @@ constexpr double kMarkerLabelHeight = 16.0;
 constexpr double kHeaderGap = 8.0;  ///< between the header and the plot area
 constexpr double kClipSlack = 2.0;  ///< the clipPath's reach beyond the plot area: strokes on its edge stay whole
 constexpr double kCutSlack = 8.0;   ///< geometry is cut this far outside the plot area
-constexpr double kFar = 1e9;        ///< the farthest a point is placed, in plot sizes, before it is cut
 
-// Numbers.
-constexpr double kTickEps = 1e-9;  ///< tolerance in steps (linear) or decades (log)
-constexpr double kHuge = 1e300;    ///< linear values are clamped to ±kHuge
-constexpr int kMaxExponent = 300;  ///< log values are clamped to 10^±kMaxExponent
-constexpr int kNoMinExponent = INT_MIN;
-constexpr int kMaxBins = 1000;
-constexpr std::size_t kMaxTicks = 1000;
-constexpr int kMaxLogTicks = 10;
+constexpr int kMaxBins = 1000;  ///< of a histogram
 
 const char* palette(std::size_t i) { return kPalette[i % kPalette.size()]; }
 
@@ -99,375 +97,6 @@ std::string fit_text(std::string_view text, double max_px, int font_px) {
     return xml_escape(text.substr(0, end)) + "&#8230;";
 }
 
-/// 10^k as the double nearest to it (parsed from its decimal form, which rounds
-/// correctly), for |k| ≤ 307.
-double decade(int k) {
-    const std::string text = "1e" + std::to_string(k);
-    double value = 1.0;
-    std::from_chars(text.data(), text.data() + text.size(), value);
-    return value;
-}
-
-/// A log axis's label of 10^k: "1" for k = 0, else "1e<k>".
-std::string decade_label(int k) { return k == 0 ? "1" : "1e" + std::to_string(k); }
-
-/// A value in scientific notation with up to 12 significant digits, trimmed: "2.5e-5".
-std::string scientific_label(double value) {
-    std::array<char, 64> buffer{};
-    char* end =
-        std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::scientific, 11).ptr;
-    const std::string text(buffer.data(), end);
-    const std::size_t e = text.find('e');
-    std::string mantissa = text.substr(0, e);
-    while (mantissa.back() == '0') mantissa.pop_back();
-    if (mantissa.back() == '.') mantissa.pop_back();
-    const std::size_t digits = text[e + 1] == '+' ? e + 2 : e + 1;
-    int exponent = 0;
-    std::from_chars(text.data() + digits, text.data() + text.size(), exponent);
-    return mantissa + "e" + std::to_string(exponent);
-}
-
-// ----------------------------------------------------------------------- ticks
-
-bool usable(double v, bool logarithmic) { return std::isfinite(v) && (!logarithmic || v > 0.0); }
-
-/// A usable value in axis units: log10 of it clamped to ±kMaxExponent, or the value clamped to ±kHuge.
-double axis_units(double v, bool logarithmic) {
-    const double limit = static_cast<double>(kMaxExponent);
-    return logarithmic ? std::clamp(std::log10(v), -limit, limit) : std::clamp(v, -kHuge, kHuge);
-}
-
-/// The smallest and the largest of the values added (empty before the first).
-struct Range {
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -std::numeric_limits<double>::infinity();
-    void add(double v) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-    }
-    bool empty() const { return lo > hi; }
-};
-
-/// A tick step m·10^e, m ∈ {1, 2, 5}.
-struct Step {
-    int mantissa = 1;
-    int exponent = 0;
-    /// k steps; divided by 10^−e when e < 0 (exact up to 10^22) so that ticks are
-    /// the doubles nearest to their decimal values.
-    double times(double k) const {
-        const double km = k * mantissa;
-        return exponent >= 0 ? km * decade(exponent) : km / decade(-exponent);
-    }
-    double size() const { return times(1.0); }
-};
-
-/// The multiples of the step in [lo, hi] (within kTickEps steps), at most kMaxTicks.
-std::vector<double> multiples_within(double lo, double hi, const Step& step) {
-    std::vector<double> ticks;
-    const double last = std::floor(hi / step.size() + kTickEps);
-    for (double k = std::ceil(lo / step.size() - kTickEps); k <= last && ticks.size() < kMaxTicks; k += 1.0)
-        ticks.push_back(step.times(k) + 0.0);  // + 0.0 turns −0 into 0
-    return ticks;
-}
-
-/// The smallest stride 1, 2, 5, 10, 20, 50, … at which at most max_count multiples
-/// of it lie in [first, last].
-int decade_stride(int first, int last, int max_count) {
-    for (int scale = 1;; scale *= 10)
-        for (int m : {1, 2, 5}) {
-            const double stride = m * scale;
-            const double count = std::floor(last / stride) - std::ceil(first / stride) + 1.0;
-            if (count <= max_count) return m * scale;
-        }
-}
-
-/// m·10^k, m = 2…9, within [lo, hi] (in decades).
-std::vector<double> minor_log_ticks(double lo, double hi) {
-    std::vector<double> ticks;
-    for (int k = static_cast<int>(std::floor(lo)); k < static_cast<int>(std::ceil(hi)); ++k)
-        for (int m = 2; m <= 9; ++m) {
-            const double position = k + std::log10(m);
-            if (position >= lo - kTickEps && position <= hi + kTickEps) ticks.push_back(m * decade(k));
-        }
-    return ticks;
-}
-
-/// An axis's bounds in axis units, and which of them are fixed by the axis.
-struct Bounds {
-    double lo = 0.0, hi = 1.0;
-    bool lo_fixed = false, hi_fixed = false;
-};
-
-/// How many ticks the step gives the axis: an automatic bound moves out to the
-/// step's next multiple, a fixed one stays (ticks only inside it).
-double tick_count(const Bounds& b, const Step& step) {
-    const double first =
-        b.lo_fixed ? std::ceil(b.lo / step.size() - kTickEps) : std::floor(b.lo / step.size() + kTickEps);
-    const double last =
-        b.hi_fixed ? std::floor(b.hi / step.size() + kTickEps) : std::ceil(b.hi / step.size() - kTickEps);
-    return last - first + 1.0;
-}
-
-/// The step giving 4 to 8 ticks, as close to target as possible (ties: the smaller
-/// step; when no step gives 4–8, the closest count), not below 10^min_exponent.
-/// With automatic bounds some step always gives 4–8. b.lo < b.hi, both finite.
-Step nice_step(const Bounds& b, int target, int min_exponent) {
-    const int base = static_cast<int>(std::floor(std::log10((b.hi - b.lo) / target)));
-    Step best{1, std::max(min_exponent, base - 1)};
-    double best_score = std::numeric_limits<double>::infinity();
-    for (int e = std::max(min_exponent, base - 1); e <= base + 1; ++e)
-        for (int m : {1, 2, 5}) {
-            const Step step{m, e};
-            const double count = tick_count(b, step);
-            const double score = std::fabs(count - target) + (count >= 4.0 && count <= 8.0 ? 0.0 : 1e6);
-            if (score < best_score) {
-                best = step;
-                best_score = score;
-            }
-        }
-    return best;
-}
-
-/// Whether [lo, hi] is too narrow to draw (relative to its magnitude) or inverted.
-bool is_degenerate(double lo, double hi) {
-    return hi - lo <= std::max(1e-9 * std::max(std::fabs(lo), std::fabs(hi)), 1e-200);
-}
-
-/// A linear range around v: ±10 % (±1 around zero).
-std::pair<double, double> widen_linear(double v) {
-    const double half = v == 0.0 ? 1.0 : std::max(0.1 * std::fabs(v), 1e-200);
-    return {v - half, v + half};
-}
-
-/// A log range around v (in decades): ±1 decade.
-std::pair<double, double> widen_log(double v) { return {v - 1.0, v + 1.0}; }
-
-/// The fixed bounds where given, the data's range (in axis units) elsewhere, or the
-/// fallback with neither; a degenerate result is widened on its automatic side(s)
-/// (on both when both are fixed). Fixed bounds in the wrong order are swapped.
-Bounds resolve_bounds(std::optional<double> fixed_lo, std::optional<double> fixed_hi, const Range& data,
-                      std::pair<double, double> fallback, std::pair<double, double> (*widen)(double)) {
-    Bounds b;
-    b.lo_fixed = fixed_lo.has_value();
-    b.hi_fixed = fixed_hi.has_value();
-    if (b.lo_fixed && b.hi_fixed) {
-        b.lo = std::min(*fixed_lo, *fixed_hi);
-        b.hi = std::max(*fixed_lo, *fixed_hi);
-    } else if (b.lo_fixed) {
-        b.lo = *fixed_lo;
-        b.hi = data.empty() ? b.lo : std::max(b.lo, data.hi);
-    } else if (b.hi_fixed) {
-        b.hi = *fixed_hi;
-        b.lo = data.empty() ? b.hi : std::min(b.hi, data.lo);
-    } else if (data.empty()) {
-        std::tie(b.lo, b.hi) = fallback;
-    } else {
-        b.lo = data.lo;
-        b.hi = data.hi;
-    }
-    if (is_degenerate(b.lo, b.hi)) {
-        const double centre = b.lo_fixed ? b.lo : b.hi_fixed ? b.hi : 0.5 * b.lo + 0.5 * b.hi;
-        const auto [low, high] = widen(centre);
-        const bool both_fixed = b.lo_fixed && b.hi_fixed;
-        if (!b.lo_fixed || both_fixed) b.lo = low;
-        if (!b.hi_fixed || both_fixed) b.hi = high;
-    }
-    return b;
-}
-
-/// An axis's fixed bound in axis units, when it gives a usable one.
-std::optional<double> fixed_bound(const std::optional<double>& bound, bool logarithmic) {
-    if (!bound || !usable(*bound, logarithmic)) return std::nullopt;
-    return axis_units(*bound, logarithmic);
-}
-
-/// A data range (in data units) in axis units.
-Range in_axis_units(const Range& data, bool logarithmic) {
-    Range r;
-    if (data.empty()) return r;
-    r.add(axis_units(data.lo, logarithmic));
-    r.add(axis_units(data.hi, logarithmic));
-    return r;
-}
-
-// ----------------------------------------------------------------------- scales
-
-/// One axis: its domain, where it lies in pixels, and its ticks.
-struct Scale {
-    bool logarithmic = false;
-    double lo = 0.0, hi = 1.0;             ///< domain in axis units (the value, or its log10)
-    double px_lo = 0.0, px_hi = 1.0;       ///< pixel positions of lo and hi
-    std::vector<double> major{}, minor{};  ///< tick values in data units
-    std::vector<std::string> labels{};     ///< of the major ticks
-
-    /// The pixel position of a finite value; on a log axis a value ≤ 0 (log 0 = −∞)
-    /// lies far beyond the low end.
-    double to_px(double v) const {
-        const double t = logarithmic && v <= 0.0 ? -kFar : ((logarithmic ? std::log10(v) : v) - lo) / (hi - lo);
-        return px_lo + std::clamp(t, -kFar, kFar) * (px_hi - px_lo);
-    }
-};
-
-/// A linear axis: fixed bounds kept, automatic ones moved out to the next tick.
-Scale linear_scale(const Axis& axis, const Range& data, int target, int min_exponent) {
-    Bounds b = resolve_bounds(fixed_bound(axis.min, false), fixed_bound(axis.max, false), in_axis_units(data, false),
-                              {0.0, 1.0}, widen_linear);
-    const Step step = nice_step(b, target, min_exponent);
-    if (!b.lo_fixed) b.lo = step.times(std::floor(b.lo / step.size() + kTickEps));
-    if (!b.hi_fixed) b.hi = step.times(std::ceil(b.hi / step.size() - kTickEps));
-    Scale s;
-    s.lo = b.lo;
-    s.hi = b.hi;
-    s.major = multiples_within(b.lo, b.hi, step);
-    for (double tick : s.major) s.labels.push_back(tick_label(tick));
-    return s;
-}
-
-/// A log axis: fixed bounds kept, automatic ones moved out to whole decades; the
-/// decades labelled (thinned to at most max_labels), minor ticks when none is left out.
-Scale log_scale(const Axis& axis, const Range& data, int max_labels) {
-    Bounds b = resolve_bounds(fixed_bound(axis.min, true), fixed_bound(axis.max, true), in_axis_units(data, true),
-                              {0.0, 1.0}, widen_log);
-    if (!b.lo_fixed) b.lo = std::floor(b.lo + kTickEps);
-    if (!b.hi_fixed) b.hi = std::ceil(b.hi - kTickEps);
-    Scale s;
-    s.logarithmic = true;
-    s.lo = b.lo;
-    s.hi = b.hi;
-    const int first = static_cast<int>(std::ceil(b.lo - kTickEps));
-    const int last = static_cast<int>(std::floor(b.hi + kTickEps));
-    const int stride = decade_stride(first, last, max_labels);
-    for (int k = first; k <= last; ++k)
-        if (k % stride == 0) {
-            s.major.push_back(decade(k));
-            s.labels.push_back(decade_label(k));
-        }
-    if (stride == 1) s.minor = minor_log_ticks(b.lo, b.hi);
-    return s;
-}
-
-/// An axis of length_px: a horizontal one gets fewer ticks (its labels are wider).
-Scale make_scale(const Axis& axis, const Range& data, double length_px, bool horizontal, int min_exponent) {
-    if (axis.log) return log_scale(axis, data, std::max(2, static_cast<int>(length_px / (horizontal ? 48.0 : 24.0))));
-    const int target = std::clamp(static_cast<int>(length_px / (horizontal ? 90.0 : 45.0)), 4, 8);
-    return linear_scale(axis, data, target, min_exponent);
-}
-
-// --------------------------------------------------------------------- geometry
-
-struct Point {
-    double x = 0.0, y = 0.0;
-    bool operator==(const Point&) const = default;
-};
-using Path = std::vector<Point>;
-
-/// A rectangle in SVG pixels (y grows downwards: top < bottom).
-struct Rect {
-    double left = 0.0, top = 0.0, right = 0.0, bottom = 0.0;
-    Rect grown(double d) const { return {left - d, top - d, right + d, bottom + d}; }
-    bool contains(Point p) const { return p.x >= left && p.x <= right && p.y >= top && p.y <= bottom; }
-};
-
-/// The part of segment a–b inside r (Liang–Barsky); an end not cut is returned
-/// bit-identical, so that cut segments can be joined again.
-std::optional<std::pair<Point, Point>> clip_segment(Point a, Point b, const Rect& r) {
-    const double dx = b.x - a.x, dy = b.y - a.y;
-    double t0 = 0.0, t1 = 1.0;
-    const std::array<std::pair<double, double>, 4> edges = {
-        {{-dx, a.x - r.left}, {dx, r.right - a.x}, {-dy, a.y - r.top}, {dy, r.bottom - a.y}}};
-    for (const auto& [p, q] : edges) {
-        if (p == 0.0) {
-            if (q < 0.0) return std::nullopt;
-            continue;
-        }
-        const double t = q / p;
-        if (p < 0.0)
-            t0 = std::max(t0, t);
-        else
-            t1 = std::min(t1, t);
-        if (t0 > t1) return std::nullopt;
-    }
-    const Point from = t0 > 0.0 ? Point{a.x + t0 * dx, a.y + t0 * dy} : a;
-    const Point to = t1 < 1.0 ? Point{a.x + t1 * dx, a.y + t1 * dy} : b;
-    return std::pair{from, to};
-}
-
-/// The pieces of a polyline inside r.
-std::vector<Path> clip_polyline(const Path& path, const Rect& r) {
-    std::vector<Path> pieces;
-    Path current;
-    const auto flush = [&] {
-        if (current.size() >= 2) pieces.push_back(current);
-        current.clear();
-    };
-    for (std::size_t i = 1; i < path.size(); ++i) {
-        const auto segment = clip_segment(path[i - 1], path[i], r);
-        if (!segment) {
-            flush();
-            continue;
-        }
-        if (current.empty() || !(current.back() == segment->first)) {
-            flush();
-            current.push_back(segment->first);
-        }
-        current.push_back(segment->second);
-    }
-    flush();
-    return pieces;
-}
-
-/// A polygon cut to one side of a vertical (on_x) or horizontal line at `bound`
-/// (one Sutherland–Hodgman pass): the side below it when keep_less.
-Path clip_half_plane(const Path& polygon, bool on_x, double bound, bool keep_less) {
-    const auto coordinate = [on_x](Point p) { return on_x ? p.x : p.y; };
-    const auto inside = [&](Point p) { return keep_less ? coordinate(p) <= bound : coordinate(p) >= bound; };
-    const auto crossing = [&](Point a, Point b) {
-        const double t = (bound - coordinate(a)) / (coordinate(b) - coordinate(a));
-        Point p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
-        (on_x ? p.x : p.y) = bound;
-        return p;
-    };
-    Path out;
-    for (std::size_t i = 0; i < polygon.size(); ++i) {
-        const Point previous = polygon[(i + polygon.size() - 1) % polygon.size()], current = polygon[i];
-        if (inside(current) != inside(previous)) out.push_back(crossing(previous, current));
-        if (inside(current)) out.push_back(current);
-    }
-    return out;
-}
-
-/// A polygon cut to r (the fill is exact for any simple polygon).
-Path clip_polygon(Path polygon, const Rect& r) {
-    polygon = clip_half_plane(polygon, true, r.left, false);
-    polygon = clip_half_plane(polygon, true, r.right, true);
-    polygon = clip_half_plane(polygon, false, r.top, false);
-    return clip_half_plane(polygon, false, r.bottom, true);
-}
-
-/// Whether b lies on the horizontal or vertical segment from a to c.
-bool between_on_axis_line(Point a, Point b, Point c) {
-    const auto within = [](double u, double v, double w) { return (u <= v && v <= w) || (u >= v && v >= w); };
-    if (a.y == b.y && b.y == c.y) return within(a.x, b.x, c.x);
-    if (a.x == b.x && b.x == c.x) return within(a.y, b.y, c.y);
-    return false;
-}
-
-/// The path rounded to the 0.01 px the SVG keeps, without repeated points and
-/// without points in the middle of horizontal or vertical runs: the same picture in
-/// far fewer numbers for dense step curves.
-Path simplified(const Path& path) {
-    Path out;
-    for (const Point& p : path) {
-        const Point q{std::round(p.x * 100.0) / 100.0, std::round(p.y * 100.0) / 100.0};
-        if (!out.empty() && out.back() == q) continue;
-        if (out.size() >= 2 && between_on_axis_line(out[out.size() - 2], out.back(), q))
-            out.back() = q;
-        else
-            out.push_back(q);
-    }
-    return out;
-}
-
 // -------------------------------------------------------------------- elements
 
 std::string attr(const char* name, double value) { return std::string(" ") + name + "=\"" + num(value) + "\""; }
@@ -497,14 +126,6 @@ std::string text_element(Point at, const std::string& escaped, int font_px, cons
 std::string rect_element(const Rect& r, const char* colour, std::string_view extra = {}) {
     return "<rect" + attr("x", r.left) + attr("y", r.top) + attr("width", r.right - r.left) +
            attr("height", r.bottom - r.top) + attr("fill", colour) + std::string(extra) + "/>";
-}
-
-/// The rectangle spanned by two corners, cut to r; nullopt when nothing is left.
-std::optional<Rect> cut_rect(Point a, Point b, const Rect& r) {
-    const Rect cut{std::max(std::min(a.x, b.x), r.left), std::max(std::min(a.y, b.y), r.top),
-                   std::min(std::max(a.x, b.x), r.right), std::min(std::max(a.y, b.y), r.bottom)};
-    if (cut.right <= cut.left || cut.bottom <= cut.top) return std::nullopt;
-    return cut;
 }
 
 // ---------------------------------------------------------------------- layout
@@ -714,66 +335,6 @@ std::string assemble(const PlotOptions& o, const Frame& f, const std::string& un
 
 // ------------------------------------------------------------------------ data
 
-/// Consecutive usable indices [first, last]; in step mode `extends` when the last
-/// level reaches on to the next point's x.
-struct IndexRun {
-    std::size_t first, last;
-    bool extends;
-};
-
-/// The runs of indices i < n for which usable(i) holds.
-template <class Usable>
-std::vector<IndexRun> usable_runs(std::size_t n, const Usable& is_usable, const std::vector<double>& x, bool x_log,
-                                  bool step) {
-    std::vector<IndexRun> runs;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!is_usable(i)) continue;
-        std::size_t last = i;
-        while (last + 1 < n && is_usable(last + 1)) ++last;
-        runs.push_back({i, last, step && last + 1 < n && usable(x[last + 1], x_log)});
-        i = last;
-    }
-    return runs;
-}
-
-/// A run's points in data units; in step mode (x_i, y_{i−1}) before each point
-/// after the first, and (x_{last+1}, y_last) when the run extends.
-Path run_path(const IndexRun& run, const std::vector<double>& x, const std::vector<double>& y, bool step) {
-    Path path;
-    for (std::size_t i = run.first; i <= run.last; ++i) {
-        if (step && i > run.first) path.push_back({x[i], y[i - 1]});
-        path.push_back({x[i], y[i]});
-    }
-    if (run.extends) path.push_back({x[run.last + 1], y[run.last]});
-    return path;
-}
-
-/// A series's drawable runs in data units.
-std::vector<Path> series_runs(const Series& s, const PlotOptions& o, bool step) {
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    const auto is_usable = [&](std::size_t i) { return usable(s.x[i], o.x.log) && usable(s.y[i], o.y.log); };
-    std::vector<Path> paths;
-    for (const IndexRun& run : usable_runs(n, is_usable, s.x, o.x.log, step))
-        paths.push_back(run_path(run, s.x, s.y, step));
-    return paths;
-}
-
-/// A band's polygons in data units, the upper edge forwards and the lower edge back.
-std::vector<Path> band_polygons(const Band& b, const PlotOptions& o, bool step) {
-    const std::size_t n = std::min({b.x.size(), b.low.size(), b.high.size()});
-    const auto is_usable = [&](std::size_t i) {
-        return usable(b.x[i], o.x.log) && usable(b.high[i], o.y.log) && std::isfinite(b.low[i]);
-    };
-    std::vector<Path> polygons;
-    for (const IndexRun& run : usable_runs(n, is_usable, b.x, o.x.log, step)) {
-        Path polygon = run_path(run, b.x, b.high, step);
-        const Path lower = run_path(run, b.x, b.low, step);
-        polygon.insert(polygon.end(), lower.rbegin(), lower.rend());
-        polygons.push_back(polygon);
-    }
-    return polygons;
-}
-
 /// Adds the usable coordinates of the paths to the ranges.
 void add_to_ranges(const std::vector<Path>& paths, const PlotOptions& o, Range& x, Range& y) {
     for (const Path& path : paths)
@@ -783,17 +344,11 @@ void add_to_ranges(const std::vector<Path>& paths, const PlotOptions& o, Range& 
         }
 }
 
-Path to_pixels(const Path& path, const Frame& f) {
-    Path pixels;
-    for (const Point& p : path) pixels.push_back({f.x.to_px(p.x), f.y.to_px(p.y)});
-    return pixels;
-}
-
 /// Runs (data units) as polylines cut to `cut`, a single point as a dot.
 std::string polylines_svg(const std::vector<Path>& runs, const Frame& f, const Rect& cut, const char* colour) {
     std::string out;
     for (const Path& run : runs) {
-        const Path pixels = to_pixels(run, f);
+        const Path pixels = to_pixels(run, f.x, f.y);
         if (pixels.size() == 1) {
             if (cut.contains(pixels[0]))
                 out += "<circle" + attr("cx", pixels[0].x) + attr("cy", pixels[0].y) + attr("r", kDotRadius) +
@@ -814,7 +369,7 @@ std::string polylines_svg(const std::vector<Path>& runs, const Frame& f, const R
 std::string polygons_svg(const std::vector<Path>& polygons, const Frame& f, const Rect& cut, const char* colour) {
     std::string out;
     for (const Path& polygon : polygons) {
-        const Path points = simplified(clip_polygon(to_pixels(polygon, f), cut));
+        const Path points = simplified(clip_polygon(to_pixels(polygon, f.x, f.y), cut));
         if (points.size() < 3) continue;
         out += "<polygon" + points_attr(points) + attr("fill", colour) + attr("fill-opacity", kBandOpacity) +
                " stroke=\"none\"/>";
@@ -836,8 +391,7 @@ Bins bin_values(const std::vector<double>& values, int bins, const Axis& axis) {
         if (usable(v, axis.log)) data.add(axis_units(v, axis.log));
     Bins out;
     if (data.empty()) return out;
-    const Bounds b = resolve_bounds(fixed_bound(axis.min, axis.log), fixed_bound(axis.max, axis.log), data, {0.0, 1.0},
-                                    axis.log ? widen_log : widen_linear);
+    const Bounds b = axis_bounds(axis, data);
     const auto n = static_cast<std::size_t>(std::clamp(bins, 1, kMaxBins));
     out.counts.assign(n, 0.0);
     for (double v : values) {
@@ -889,32 +443,6 @@ std::string category_label_svg(const std::string& name, double centre, double sl
 }
 
 }  // namespace
-
-std::vector<double> nice_ticks(double min, double max, int target_count) {
-    if (!std::isfinite(min) || !std::isfinite(max)) return {};
-    Range data;
-    data.add(min);
-    data.add(max);
-    return linear_scale(Axis{}, data, std::clamp(target_count, 4, 8), kNoMinExponent).major;
-}
-
-std::vector<double> log_ticks(double min, double max) {
-    if (!usable(min, true) || !usable(max, true)) return {};
-    Range data;
-    data.add(min);
-    data.add(max);
-    return log_scale(Axis{"", true}, data, kMaxLogTicks).major;
-}
-
-std::string tick_label(double value) {
-    if (!std::isfinite(value)) return "";
-    if (value == 0.0) return "0";
-    const double magnitude = std::fabs(value);
-    if (magnitude < 1e-4 || magnitude >= 1e6) return scientific_label(value);
-    std::array<char, 64> buffer{};
-    char* end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::general, 12).ptr;
-    return std::string(buffer.data(), end);
-}
 
 std::string line_plot(const PlotOptions& options, const std::vector<Series>& lines, const std::vector<Band>& bands,
                       bool step) {
