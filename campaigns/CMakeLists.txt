@@ -4,6 +4,7 @@ find_package(OpenMP REQUIRED)
 add_library(isbs_campaigns
   allocation.cpp
   campaign_file.cpp
+  campaign_folder.cpp
   campaign_toml.cpp
   checkpoint.cpp
   distribution.cpp

@@ -7,14 +7,16 @@
 
 #include "atomic_file.h"
 #include "campaign_file.h"
+#include "campaign_folder.h"
 #include "campaign_outputs.h"
-#include "command_options.h"
 #include "commands.h"
 #include "engine.h"
 #include "record_reader.h"
 #include "input_error.h"
+#include "provenance.h"
 #include "run_record.h"
 #include "shard.h"
+#include "version.h"
 
 namespace isbs::cli {
 namespace {
@@ -83,7 +85,7 @@ int run_merge(const MergeOptions& options) {
     const Checkpoint records(records_path, campaign.file_hash, codec.length(), slots, true);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return write_campaign_outputs(options.out, campaign, records, campaign.runs,
-                                  make_provenance(0, started_utc, wall_s, false));
+                                  make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, 0, started_utc, wall_s, false));
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "atomic_file.h"
 #include "batch_landing.h"
 #include "campaign_file.h"
+#include "campaign_folder.h"
 #include "campaign_outputs.h"
 #include "campaign_plan.h"
 #include "command_options.h"
@@ -23,8 +23,11 @@
 #include "engine.h"
 #include "input_error.h"
 #include "progress.h"
+#include "provenance.h"
 #include "record_layout.h"
 #include "shard.h"
+#include "stopping_rule.h"
+#include "version.h"
 #ifdef ISBS_WITH_MPI
 #include "mpi_campaign.h"
 #endif
@@ -85,24 +88,12 @@ int run_run(const RunOptions& options) {
     }
 #endif
     const std::string checkpoint_path = out + "/checkpoint.bin";
-    if (options.resume && !std::filesystem::exists(checkpoint_path)) {
-        // A finished folder: nothing to resume (a requeued job passes --resume every time).
-        if (std::filesystem::exists(out + "/records.bin") &&
-            std::filesystem::exists(out + (shard ? "/shard.json" : "/summary.json"))) {
-            std::cout << "isbs: " << out << " is finished; nothing to resume\n";
-            return 0;
-        }
-        throw InputError({checkpoint_path, 0, "--resume"}, "no checkpoint to resume from");
+    const std::unique_ptr<Checkpoint> checkpoint = open_campaign_checkpoint(campaign, out, options.resume, shard.has_value());
+    if (!checkpoint) {
+        std::cout << "isbs: " << out << " is finished; nothing to resume\n";
+        return 0;
     }
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
     const RecordLayout layout(campaign);
-    const std::size_t slots = layout.slots();
-    std::error_code no_file;
-    const std::uintmax_t written = options.resume ? std::filesystem::file_size(checkpoint_path, no_file) : 0;
-    check_campaign_fits(out, slots, codec.length(), no_file ? 0 : written, !shard);
-    prepare_output_folder(out);
-    if (options.resume) remove_stale_temporaries(out);
-    Checkpoint checkpoint(checkpoint_path, campaign.file_hash, codec.length(), slots, options.resume);
 
     long items_total = 0;
     for (int s = 0; s < layout.strata(); ++s)
@@ -119,13 +110,7 @@ int run_run(const RunOptions& options) {
         engine.run_begin = shard->run_begin;
         engine.run_end = shard->run_end;
     }
-    const auto started = std::chrono::steady_clock::now();
-    if (campaign.max_wall_time_s || campaign.target_half_width) engine.stop_after_block = [&](long runs_done) {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (campaign.max_wall_time_s && elapsed >= *campaign.max_wall_time_s) return true;
-        return campaign.target_half_width &&
-               overrun_half_width(campaign, checkpoint, runs_done) <= *campaign.target_half_width;
-    };
+    engine.stop_after_block = stopping_rule(campaign, *checkpoint);
 
     const std::string started_utc = utc_now();
     g_interrupted.store(false);
@@ -133,11 +118,11 @@ int run_run(const RunOptions& options) {
     std::signal(SIGTERM, on_interrupt);
 #ifdef ISBS_WITH_MPI
     const EngineResult result =
-        distributed ? run_campaign_mpi(campaign, &checkpoint, out + "/.ranks", threads, options.lanes, &g_interrupted)
-                    : run_campaign(campaign, checkpoint, engine);
+        distributed ? run_campaign_mpi(campaign, checkpoint.get(), out + "/.ranks", threads, options.lanes, &g_interrupted)
+                    : run_campaign(campaign, *checkpoint, engine);
     if (distributed) remove_rank_scratch(out + "/.ranks");
 #else
-    const EngineResult result = run_campaign(campaign, checkpoint, engine);
+    const EngineResult result = run_campaign(campaign, *checkpoint, engine);
 #endif
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
@@ -158,8 +143,9 @@ int run_run(const RunOptions& options) {
                   << shard->run_begin << "-" << shard->run_end - 1 << " in " << out << "\n";
         return 0;
     }
-    const Provenance provenance = make_provenance(threads, started_utc, result.wall_time_s, result.stopped_early);
-    const int code = write_campaign_outputs(out, campaign, checkpoint, result.runs_done, provenance);
+    const Provenance provenance = make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, threads, started_utc,
+                                                  result.wall_time_s, result.stopped_early);
+    const int code = write_campaign_outputs(out, campaign, *checkpoint, result.runs_done, provenance);
     // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
     sync_rename(checkpoint_path, out + "/records.bin");
     return code;

@@ -10,7 +10,7 @@
 #include "landing.h"
 #include "landing_json.h"
 #include "run.h"
-#include "runway_conditions.h"
+#include "run_options.h"
 #include "scenario_options.h"
 #include "trace.h"
 
@@ -67,11 +67,7 @@ void print_text(const Scenario& scenario, const RunSpec& spec, const RunOutcome&
 int run_simulate(const SimulateOptions& options) {
     const Scenario scenario = options.scenario.load();
     const Parameters& p = scenario.parameters;
-    RunSpec spec;
-    spec.plant = p;
-    spec.configuration = require_configuration(options.configuration, "--config");
-    if (!options.runway.empty()) spec.runway = require_runway_condition(options.runway, "--runway").name;
-    for (const auto& text : options.faults) spec.faults.push_back(parse_fault_spec(text));
+    const RunSpec spec = make_run_spec(p, options.configuration, options.runway, options.faults);
 
     const IntegratorSettings settings = options.reference ? reference_integrator_settings() : integrator_settings(p);
     const ControllerDesign design = design_controller(p);

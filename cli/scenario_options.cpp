@@ -9,10 +9,6 @@ void ScenarioOptions::add_to(CLI::App& command) {
         ->take_all();
 }
 
-Scenario ScenarioOptions::load() const {
-    Scenario loaded = load_scenario(scenario);
-    for (const auto& assignment : overrides) apply_override(loaded.parameters, assignment);
-    return loaded;
-}
+Scenario ScenarioOptions::load() const { return load_scenario(scenario, overrides); }
 
 }  // namespace isbs::cli

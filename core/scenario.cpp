@@ -106,6 +106,12 @@ Scenario load_scenario(const std::string& name_or_file) {
     return parse_scenario(read_input_file(name_or_file), name_or_file);
 }
 
+Scenario load_scenario(const std::string& name_or_file, std::span<const std::string> overrides) {
+    Scenario loaded = load_scenario(name_or_file);
+    for (const auto& assignment : overrides) apply_override(loaded.parameters, assignment);
+    return loaded;
+}
+
 double parse_number(std::string_view text, const InputLocation& where) {
     while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
     while (!text.empty() && text.back() == ' ') text.remove_suffix(1);

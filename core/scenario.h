@@ -3,6 +3,7 @@
 // `description` and tables of parameter keys, e.g. `[aircraft] mass = 6000.0`;
 // every key not set keeps its default from the parameter table.
 
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,10 @@ std::vector<std::string> builtin_scenario_names();
 
 /// A built-in scenario by name, else a scenario file by path. InputError when neither.
 Scenario load_scenario(const std::string& name_or_file);
+
+/// The scenario with `--set` overrides ("key=value") applied in order: they change
+/// the nominal model too.
+Scenario load_scenario(const std::string& name_or_file, std::span<const std::string> overrides);
 
 /// Parses scenario TOML; `source` names it in error messages.
 Scenario parse_scenario(std::string_view toml_text, const std::string& source);

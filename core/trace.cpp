@@ -5,20 +5,41 @@
 
 namespace isbs {
 
+const std::array<const char*, kTraceColumns>& trace_column_names() {
+    static const std::array<const char*, kTraceColumns> names = [] {
+        std::array<const char*, kTraceColumns> n{};
+        std::size_t i = 0;
+        n[i++] = "time_s";
+        for (const char* name : kStateNames) n[i++] = name;
+        for (const char* name : {"slip", "brake_torque_nm", "pump_flow_m3ps", "pressure_command_pa", "braking"}) n[i++] = name;
+        return n;
+    }();
+    return names;
+}
+
+std::array<double, kTraceColumns> trace_row(const Parameters& plant, const TickSample& s) {
+    const PlantOutputs outputs = plant_outputs(plant, s.state, s.inputs);
+    std::array<double, kTraceColumns> row{};
+    std::size_t i = 0;
+    row[i++] = s.time_s;
+    for (int k = 0; k < kStateSize; ++k) row[i++] = s.state[k];
+    for (const double value : {outputs.slip, outputs.brake_torque_nm, outputs.pump_flow_m3ps,
+                               s.command.pressure_command_pa, s.command.braking ? 1.0 : 0.0})
+        row[i++] = value;
+    return row;
+}
+
 TraceWriter::TraceWriter(std::ostream& out, const Parameters& plant, long decimation)
     : out_(out), plant_(plant), decimation_(decimation < 1 ? 1 : decimation) {
-    out_ << "time_s";
-    for (const char* name : kStateNames) out_ << ',' << name;
-    out_ << ",slip,brake_torque_nm,pump_flow_m3ps,pressure_command_pa,braking\n";
+    const auto& names = trace_column_names();
+    for (std::size_t i = 0; i < names.size(); ++i) out_ << (i ? "," : "") << names[i];
+    out_ << '\n';
 }
 
 void TraceWriter::write_row(const TickSample& s) {
-    const PlantOutputs outputs = plant_outputs(plant_, s.state, s.inputs);
-    out_ << shortest_text(s.time_s);
-    for (int i = 0; i < kStateSize; ++i) out_ << ',' << shortest_text(s.state[i]);
-    out_ << ',' << shortest_text(outputs.slip) << ',' << shortest_text(outputs.brake_torque_nm) << ','
-         << shortest_text(outputs.pump_flow_m3ps) << ',' << shortest_text(s.command.pressure_command_pa) << ','
-         << (s.command.braking ? 1 : 0) << '\n';
+    const auto row = trace_row(plant_, s);
+    for (std::size_t i = 0; i < row.size(); ++i) out_ << (i ? "," : "") << shortest_text(row[i]);
+    out_ << '\n';
 }
 
 void TraceWriter::on_tick(const TickSample& sample) {

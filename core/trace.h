@@ -2,11 +2,21 @@
 // Time-series CSV of one landing: time, every state, slip, brake torque, pump flow
 // and pressure command, every `decimation`-th tick and always the last one.
 
+#include <array>
 #include <ostream>
 
 #include "tick_observer.h"
 
 namespace isbs {
+
+/// Columns of a trace: time, the states, slip, brake torque, pump flow, pressure command, braking.
+inline constexpr int kTraceColumns = 1 + kStateSize + 5;
+
+/// Their names, in order (the CSV header).
+const std::array<const char*, kTraceColumns>& trace_column_names();
+
+/// One tick's row, the plant's forces and flows evaluated on `plant` (braking as 1 or 0).
+std::array<double, kTraceColumns> trace_row(const Parameters& plant, const TickSample& sample);
 
 class TraceWriter : public TickObserver {
 public:

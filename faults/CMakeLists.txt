@@ -6,6 +6,7 @@ add_library(isbs_faults
   fault_injector.cpp
   fault_spec.cpp
   run.cpp
+  run_options.cpp
   runway_conditions.cpp
   supply_monitor.cpp)
 add_library(isbs::faults ALIAS isbs_faults)

@@ -1,5 +1,7 @@
-# isbs::reports — statistics, intervals, and the writers of a campaign's outputs.
+# isbs::reports — statistics, intervals, the writers of a campaign's outputs and of
+# one landing's JSON.
 add_library(isbs_reports
+  campaign_files.cpp
   campaign_plan.cpp
   campaign_rows.cpp
   campaign_statistics.cpp
@@ -9,9 +11,12 @@ add_library(isbs_reports
   html_report.cpp
   intervals.cpp
   junit_xml.cpp
+  landing_json.cpp
+  provenance.cpp
   quantiles.cpp
   risk.cpp
   runs_csv.cpp
+  stopping_rule.cpp
   svg_plot.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)

@@ -1,6 +1,6 @@
 #include "landing_json.h"
 
-namespace isbs::cli {
+namespace isbs {
 namespace {
 
 nlohmann::ordered_json optional_number(const std::optional<double>& value) {
@@ -49,4 +49,4 @@ nlohmann::ordered_json run_json(const std::string& scenario, const RunSpec& spec
     return j;
 }
 
-}  // namespace isbs::cli
+}  // namespace isbs

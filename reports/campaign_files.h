@@ -1,0 +1,20 @@
+#pragma once
+// The files of a finished campaign (from one process or merged shards): runs.csv,
+// summary.json, report.html, junit.xml, cutsets.csv and fault_trees.xml, each whole
+// or not at all.
+
+#include <string>
+
+#include "campaign.h"
+#include "campaign_statistics.h"
+#include "checkpoint.h"
+#include "summary_json.h"
+
+namespace isbs {
+
+/// Writes them into `out` from the first `runs_done` progress units of `records`;
+/// returns the statistics they show.
+CampaignStatistics write_campaign_files(const std::string& out, const Campaign& campaign, const Checkpoint& records,
+                                        long runs_done, const Provenance& provenance);
+
+}  // namespace isbs
