@@ -13,6 +13,8 @@ packages=(
   chromium        # renders report.html in the tests
   time            # /usr/bin/time for bench/memory.sh
   python3 libxml2-utils   # the fault-tree test: xmllint against the Open-PSA schema
+  pybind11-dev python3-dev python3-numpy   # the Python module (python/)
+  python3-pytest python3-openturns python3-matplotlib python3-pandas   # its tests and examples
 )
 
 missing=()
