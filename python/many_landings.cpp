@@ -21,8 +21,20 @@ struct RowsJob {
     double* out;
     double period_s;
     const std::atomic<bool>* interrupt;
+    bool hooked;  ///< the landings need the run's fault injector (needs_injector)
     std::atomic<long> next_row{0};
 };
+
+/// False when the run's fault injector can change no output asked for: without faults
+/// in the configuration without a backup source it changes nothing in the landing,
+/// and only reports when its supply monitor would have tripped. The landing is then
+/// the plain landing of `isbs bench`, the same bits, without the hooks' cost per tick
+/// (7 % of a landing's time, measured).
+bool needs_injector(const RunSpec& spec, std::span<const ResultField* const> outputs) {
+    if (!spec.faults.empty() || spec.configuration != Configuration::isbs) return true;
+    return std::any_of(outputs.begin(), outputs.end(),
+                       [](const ResultField* field) { return field->name == "monitor_trip_time_s"; });
+}
 
 /// One thread's landings: each lane takes the next row not yet taken, sets the row's
 /// values in its own copy of the run's plant, and writes the landing's outputs to the
@@ -42,7 +54,7 @@ public:
         slot.spec.plant = job_.spec.plant;
         for (std::size_t k = 0; k < job_.rows.keys.size(); ++k) job_.rows.keys[k]->field(slot.spec.plant) = job_.rows.at(row, k);
         slot.run.start(slot.spec, job_.spec.configuration, job_.period_s);
-        landing = {&slot.run.plant(), slot.run.hooks(), &slot.workspace, nullptr};
+        landing = {&slot.run.plant(), job_.hooked ? slot.run.hooks() : nullptr, &slot.workspace, nullptr};
         return true;
     }
 
@@ -109,7 +121,7 @@ void check_rows(const LandingRows& rows) {
 void simulate_rows(const RunSpec& spec, const ControllerDesign& design, const IntegratorSettings& settings,
                    const LandingRows& rows, std::span<const ResultField* const> outputs, double* out, int threads,
                    const std::atomic<bool>* interrupt) {
-    RowsJob job{spec, rows, outputs, out, design.nominal.controller.period_s, interrupt};
+    RowsJob job{spec, rows, outputs, out, design.nominal.controller.period_s, interrupt, needs_injector(spec, outputs)};
     const int width = widest_lane_width();
     std::exception_ptr failure;
     std::mutex failure_mutex;

@@ -37,10 +37,14 @@ RUNS = [
 ]
 
 
+# Every output, and every one but the monitor's (a healthy run needs no fault injector then).
+OUTPUTS = [isbs.outputs(), [name for name in isbs.outputs() if name != "monitor_trip_time_s"]]
+
+
 @pytest.mark.parametrize("run", RUNS)
-def test_simulate_many_equals_one_simulate_per_row_on_1_and_2_threads(run):
+@pytest.mark.parametrize("outputs", OUTPUTS)
+def test_simulate_many_equals_one_simulate_per_row_on_1_and_2_threads(run, outputs):
     values = varied_rows(21, seed=len(run))
-    outputs = isbs.outputs()
     want = one_at_a_time(values, outputs, **run)
     for threads in (1, 2):
         got = isbs.simulate_many(KEYS, values, threads=threads, outputs=outputs, **run)
