@@ -11,7 +11,8 @@ const std::array<const char*, kTraceColumns>& trace_column_names() {
         std::size_t i = 0;
         n[i++] = "time_s";
         for (const char* name : kStateNames) n[i++] = name;
-        for (const char* name : {"slip", "brake_torque_nm", "pump_flow_m3ps", "pressure_command_pa", "braking"}) n[i++] = name;
+        for (const char* name : {"slip", "brake_torque_nm", "pump_flow_m3ps", "pressure_command_pa", "braking"})
+            n[i++] = name;
         return n;
     }();
     return names;

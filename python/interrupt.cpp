@@ -10,6 +10,7 @@ namespace {
 std::atomic<bool> g_interrupted{false};
 int g_scopes = 0;                   ///< live scopes (changed with the GIL held)
 struct sigaction g_python_handler;  ///< the handler the first scope replaced
+bool g_replaced = false;            ///< false: SIGINT is ignored (a background job), and stays so
 
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 
@@ -18,14 +19,17 @@ extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 InterruptScope::InterruptScope() {
     if (g_scopes++ > 0) return;
     g_interrupted.store(false);
+    sigaction(SIGINT, nullptr, &g_python_handler);
+    g_replaced = g_python_handler.sa_handler != SIG_IGN;
+    if (!g_replaced) return;
     struct sigaction action {};
     action.sa_handler = on_interrupt;
     sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &g_python_handler);
+    sigaction(SIGINT, &action, nullptr);
 }
 
 InterruptScope::~InterruptScope() {
-    if (--g_scopes == 0) sigaction(SIGINT, &g_python_handler, nullptr);
+    if (--g_scopes == 0 && g_replaced) sigaction(SIGINT, &g_python_handler, nullptr);
 }
 
 const std::atomic<bool>* InterruptScope::flag() const { return &g_interrupted; }

@@ -1,7 +1,5 @@
 #include "many_landings.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <exception>
 #include <limits>
@@ -52,7 +50,8 @@ public:
         Lane& slot = lanes_[static_cast<std::size_t>(lane)];
         slot.row = row;
         slot.spec.plant = job_.spec.plant;
-        for (std::size_t k = 0; k < job_.rows.keys.size(); ++k) job_.rows.keys[k]->field(slot.spec.plant) = job_.rows.at(row, k);
+        for (std::size_t k = 0; k < job_.rows.keys.size(); ++k)
+            job_.rows.keys[k]->field(slot.spec.plant) = job_.rows.at(row, k);
         slot.run.start(slot.spec, job_.spec.configuration, job_.period_s);
         landing = {&slot.run.plant(), job_.hooked ? slot.run.hooks() : nullptr, &slot.workspace, nullptr};
         return true;

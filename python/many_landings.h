@@ -43,8 +43,9 @@ void check_rows(const LandingRows& rows);
 
 /// Simulates `spec` once per row with the row's values in its plant, on `threads`
 /// threads in the widest lanes, and writes output k of row i to out[i·K + k] (K =
-/// outputs.size()). Stops taking rows once `interrupt` is set (the rows not taken are
-/// left as they were).
+/// outputs.size()); the fault injector is left out where it can change no output
+/// asked for. Stops taking rows once `interrupt` is set (the rows not taken are left
+/// as they were).
 void simulate_rows(const RunSpec& spec, const ControllerDesign& design, const IntegratorSettings& settings,
                    const LandingRows& rows, std::span<const ResultField* const> outputs, double* out, int threads,
                    const std::atomic<bool>* interrupt);

@@ -8,13 +8,20 @@ namespace isbs::python {
 
 namespace py = pybind11;
 
+namespace {
+
+/// `value` as Python's float() reads it (TypeError, ValueError otherwise).
+double number(py::handle value) { return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>(); }
+
+}  // namespace
+
 Scenario load_scenario_arguments(const std::string& name_or_file, const std::optional<py::dict>& set) {
     std::vector<std::string> overrides;
     if (set)
         for (const auto& [key, value] : *set) {
             // A number as its shortest exact text, so that the override is the value given.
             const std::string text =
-                py::isinstance<py::str>(value) ? value.cast<std::string>() : shortest_text(value.cast<double>());
+                py::isinstance<py::str>(value) ? value.cast<std::string>() : shortest_text(number(value));
             overrides.push_back(key.cast<std::string>() + "=" + text);
         }
     return load_scenario(name_or_file, overrides);
@@ -27,7 +34,7 @@ RunSpec run_arguments(const Scenario& scenario, const std::string& config, const
 
 void apply_inputs(Parameters& plant, const std::optional<py::dict>& inputs) {
     if (!inputs) return;
-    for (const auto& [key, value] : *inputs) set_parameter(plant, key.cast<std::string>(), value.cast<double>(), {});
+    for (const auto& [key, value] : *inputs) set_parameter(plant, key.cast<std::string>(), number(value), {});
 }
 
 }  // namespace isbs::python

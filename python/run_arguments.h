@@ -22,8 +22,8 @@ Scenario load_scenario_arguments(const std::string& name_or_file, const std::opt
 RunSpec run_arguments(const Scenario& scenario, const std::string& config, const std::optional<std::string>& runway,
                       const std::vector<std::string>& faults);
 
-/// Sets `inputs` ({key: number}) in `plant` only, each checked against its allowed
-/// range, as a campaign's [inputs] set a run's plant (the controller keeps its model).
+/// Sets `inputs` ({key: what float() takes}) in `plant` only, each checked against its
+/// allowed range, as a campaign's [inputs] set a run's plant (the controller keeps its model).
 void apply_inputs(Parameters& plant, const std::optional<pybind11::dict>& inputs);
 
 }  // namespace isbs::python
