@@ -59,7 +59,7 @@ def estimate(runway_m=RUNWAY_M, samples=2000, seed=1, threads=None):
 def plot(found, runway_m, path, points=21, threads=None):
     """The stop distance on a grid (one simulate_many call), the steps' thresholds, the overrun samples."""
     masses = np.linspace(MASS_KG[0] - 5 * MASS_KG[1], MASS_KG[0] + 5 * MASS_KG[1], points)
-    speeds = np.linspace(SPEED_MPS[0] - 5 * SPEED_MPS[1], SPEED_MPS[0] + 5 * SPEED_MPS[1], points)
+    speeds = np.linspace(SPEED_MPS[0] - 5 * SPEED_MPS[1], SPEED_MPS[0] + 7 * SPEED_MPS[1], points)  # the overruns are fast
     mass, speed = np.meshgrid(masses, speeds)
     distance = isbs.simulate_many(KEYS, np.column_stack([mass.ravel(), speed.ravel()]), threads=threads)
     distance = distance[:, 0].reshape(mass.shape)
@@ -74,7 +74,7 @@ def plot(found, runway_m, path, points=21, threads=None):
     axes.plot([MASS_KG[0]], [SPEED_MPS[0]], "k+", markersize=12, label="mean landing")
     axes.set(xlabel="aircraft mass [kg]", ylabel="touchdown speed [m/s]",
              title=f"P(stop > {runway_m:.0f} m) = {found['probability']:.2e} "
-                   f"(c.o.v. {found['coefficient_of_variation']:.2f}), subset steps in blue")
+                   f"(c.o.v. {found['coefficient_of_variation']:.2f}); steps blue, runway end red")
     axes.legend(loc="lower left", fontsize=8)
     figure.savefig(path)
     plt.close(figure)
