@@ -6,6 +6,7 @@ add_library(isbs_campaigns
   allocation.cpp
   block_records.cpp
   campaign_file.cpp
+  campaign_folder.cpp
   campaign_toml.cpp
   checkpoint.cpp
   distribution.cpp
