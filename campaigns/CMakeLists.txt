@@ -10,6 +10,7 @@ add_library(isbs_campaigns
   checkpoint.cpp
   distribution.cpp
   engine.cpp
+  latin_hypercube.cpp
   metric.cpp
   outcomes.cpp
   record_layout.cpp
@@ -17,6 +18,7 @@ add_library(isbs_campaigns
   run_record.cpp
   sampler.cpp
   shard.cpp
+  sobol_sequence.cpp
   strata.cpp)
 add_library(isbs::campaigns ALIAS isbs_campaigns)
 target_include_directories(isbs_campaigns PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)

@@ -15,6 +15,7 @@ add_executable(isbs_tests
   test_cli_errors.cpp
   test_cli_commands.cpp
   test_controller.cpp
+  test_designs.cpp
   test_distributions.cpp
   test_elementary.cpp
   test_elementary_exp.cpp
