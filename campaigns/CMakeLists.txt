@@ -13,6 +13,7 @@ add_library(isbs_campaigns
   latin_hypercube.cpp
   metric.cpp
   outcomes.cpp
+  pick_freeze.cpp
   record_layout.cpp
   record_reader.cpp
   run_record.cpp

@@ -12,6 +12,7 @@ add_library(isbs_reports
   quantiles.cpp
   risk.cpp
   runs_csv.cpp
+  sobol_indices.cpp
   svg_plot.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)

@@ -36,6 +36,7 @@ add_executable(isbs_tests
   test_risk.cpp
   test_scenarios.cpp
   test_shards.cpp
+  test_sobol_indices.cpp
   test_stop_distance_bound.cpp
   test_sizing.cpp
   test_svg_plot.cpp)
