@@ -20,7 +20,8 @@ add_library(isbs_campaigns
   sampler.cpp
   shard.cpp
   sobol_sequence.cpp
-  strata.cpp)
+  strata.cpp
+  subset_simulation.cpp)
 add_library(isbs::campaigns ALIAS isbs_campaigns)
 target_include_directories(isbs_campaigns PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)
 target_link_libraries(isbs_campaigns PUBLIC isbs::faults $<BUILD_INTERFACE:isbs_compile_options> tomlplusplus::tomlplusplus

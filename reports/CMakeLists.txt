@@ -13,6 +13,7 @@ add_library(isbs_reports
   risk.cpp
   runs_csv.cpp
   sobol_indices.cpp
+  subset_estimate.cpp
   svg_plot.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)
