@@ -99,3 +99,10 @@ add_test(NAME lane-kernels-are-self-contained
 add_test(NAME installed-package-builds-a-consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_builds.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+
+# Sobol' indices and subset simulation against OpenTURNS 1.20 (Debian python3-openturns;
+# the system Python, which has it).
+add_executable(uq_crosscheck uq_crosscheck.cpp)
+target_link_libraries(uq_crosscheck PRIVATE isbs::reports isbs::campaigns isbs_compile_options)
+add_test(NAME sobol-and-subset-match-openturns
+         COMMAND bash -c "$<TARGET_FILE:uq_crosscheck> > ${CMAKE_CURRENT_BINARY_DIR}/uq_crosscheck.json && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/openturns_crosscheck.py ${CMAKE_CURRENT_BINARY_DIR}/uq_crosscheck.json")
