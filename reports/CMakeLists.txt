@@ -16,7 +16,9 @@ add_library(isbs_reports
   quantiles.cpp
   risk.cpp
   runs_csv.cpp
+  sobol_indices.cpp
   stopping_rule.cpp
+  subset_estimate.cpp
   svg_axes.cpp
   svg_geometry.cpp
   svg_plot.cpp

@@ -15,6 +15,7 @@ add_executable(isbs_tests
   test_cli_errors.cpp
   test_cli_commands.cpp
   test_controller.cpp
+  test_designs.cpp
   test_distributions.cpp
   test_elementary.cpp
   test_elementary_exp.cpp
@@ -35,7 +36,9 @@ add_executable(isbs_tests
   test_risk.cpp
   test_scenarios.cpp
   test_shards.cpp
+  test_sobol_indices.cpp
   test_stop_distance_bound.cpp
+  test_subset_simulation.cpp
   test_sizing.cpp
   test_svg_plot.cpp)
 target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core
@@ -96,3 +99,10 @@ add_test(NAME lane-kernels-are-self-contained
 add_test(NAME installed-package-builds-a-consumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer_builds.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/consumer)
+
+# Sobol' indices and subset simulation against OpenTURNS 1.20 (Debian python3-openturns;
+# the system Python, which has it).
+add_executable(uq_crosscheck uq_crosscheck.cpp)
+target_link_libraries(uq_crosscheck PRIVATE isbs::reports isbs::campaigns isbs_compile_options)
+add_test(NAME sobol-and-subset-match-openturns
+         COMMAND bash -c "$<TARGET_FILE:uq_crosscheck> > ${CMAKE_CURRENT_BINARY_DIR}/uq_crosscheck.json && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/openturns_crosscheck.py ${CMAKE_CURRENT_BINARY_DIR}/uq_crosscheck.json")
