@@ -13,7 +13,7 @@ cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS="abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$(pwd)/tests/lsan.supp"
-ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E mpi-equals-single-process
-if ctest --test-dir build-sanitize -N -R mpi-equals-single-process | grep -q "Total Tests: 1"; then
-  ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --test-dir build-sanitize --output-on-failure -R mpi-equals-single-process
-fi
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E '^mpi-'
+# Built without MPI there are none, and ctest -R finding none is not a failure.
+ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" ctest --test-dir build-sanitize --output-on-failure -R '^mpi-'
+
