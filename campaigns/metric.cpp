@@ -6,20 +6,24 @@
 namespace isbs {
 namespace {
 
-struct QuantityName {
-    MetricQuantity quantity;
-    std::string_view name;  ///< the whole name, or the prefix of a distribution's <name>_<statistic>_<unit>
-    std::string_view unit;  ///< distributions: the suffix
-};
-
-constexpr std::array kQuantities = {
-    QuantityName{MetricQuantity::overrun_probability, "overrun_probability", ""},
-    QuantityName{MetricQuantity::failure_overrun_probability, "failure_overrun_probability", ""},
-    QuantityName{MetricQuantity::overrun_with_faults_probability, "overrun_with_faults_probability", ""},
-    QuantityName{MetricQuantity::performance_overrun_probability, "performance_overrun_probability", ""},
-    QuantityName{MetricQuantity::numerical_failures, "numerical_failures", ""},
-    QuantityName{MetricQuantity::stop_distance, "stop_distance", "m"},
-    QuantityName{MetricQuantity::brake_pressure, "brake_pressure", "pa"},
+constexpr std::array kMetrics = {
+    // P(overrun)
+    MetricInfo{.name = "overrun_probability", .kind = MetricKind::probability},
+    // P(attributable overrun): the failure risk
+    MetricInfo{.name = "failure_overrun_probability", .kind = MetricKind::probability,
+               .event = MetricEvent::attributable_overrun, .scope = MetricScope::acting},
+    // P(overrun, at least one fault)
+    MetricInfo{.name = "overrun_with_faults_probability", .kind = MetricKind::probability, .scope = MetricScope::faulty},
+    // P(overrun, no fault): the performance risk
+    MetricInfo{.name = "performance_overrun_probability", .kind = MetricKind::probability,
+               .scope = MetricScope::no_fault},
+    // runs whose integration failed
+    MetricInfo{.name = "numerical_failures", .kind = MetricKind::count},
+    // statistics of the per-run values
+    MetricInfo{.name = "stop_distance", .unit = "m", .kind = MetricKind::distribution,
+               .value = MetricValue::stop_distance_m},
+    MetricInfo{.name = "brake_pressure", .unit = "pa", .kind = MetricKind::distribution,
+               .value = MetricValue::brake_pressure_median_pa},
 };
 
 constexpr std::array kStatistics = {
@@ -32,32 +36,20 @@ constexpr std::array kStatistics = {
 
 }  // namespace
 
-bool Metric::is_probability() const {
-    switch (quantity) {
-        case MetricQuantity::overrun_probability:
-        case MetricQuantity::failure_overrun_probability:
-        case MetricQuantity::overrun_with_faults_probability:
-        case MetricQuantity::performance_overrun_probability: return true;
-        case MetricQuantity::numerical_failures:
-        case MetricQuantity::stop_distance:
-        case MetricQuantity::brake_pressure: return false;
-    }
-    return false;
-}
-
 bool Metric::takes_stratum() const {
-    return quantity == MetricQuantity::overrun_probability || statistic.has_value();
+    return info->kind == MetricKind::distribution ||
+           (info->kind == MetricKind::probability && info->scope == MetricScope::every);
 }
 
 std::optional<Metric> parse_metric(std::string_view name) {
-    for (const QuantityName& q : kQuantities) {
-        if (q.unit.empty()) {
-            if (name == q.name) return Metric{q.quantity, std::nullopt, std::string(name)};
+    for (const MetricInfo& q : kMetrics) {
+        if (q.kind != MetricKind::distribution) {
+            if (name == q.name) return Metric{&q, std::nullopt, std::string(name)};
             continue;
         }
         for (const auto& [statistic, statistic_name] : kStatistics)
             if (name == std::string(q.name) + "_" + std::string(statistic_name) + "_" + std::string(q.unit))
-                return Metric{q.quantity, statistic, std::string(name)};
+                return Metric{&q, statistic, std::string(name)};
     }
     return std::nullopt;
 }
@@ -65,9 +57,9 @@ std::optional<Metric> parse_metric(std::string_view name) {
 const std::string& metric_names() {
     static const std::string names = [] {
         std::string text;
-        for (const QuantityName& q : kQuantities) {
+        for (const MetricInfo& q : kMetrics) {
             text += text.empty() ? "" : ", ";
-            if (q.unit.empty()) {
+            if (q.kind != MetricKind::distribution) {
                 text += q.name;
                 continue;
             }

@@ -1,7 +1,8 @@
 #pragma once
-// What a criterion measures (campaigns/README.md "Criteria"): one name table, parsed
-// once when the campaign file is read, so that the statistics switch on types and a
-// new metric is one row here.
+// What a criterion measures (campaigns/README.md "Criteria"): one table of metrics,
+// each row data (its kind, event, scope or per-run value), parsed once when the
+// campaign file is read. The statistics read the row, so a new metric of an existing
+// kind is one row in metric.cpp.
 
 #include <optional>
 #include <string>
@@ -9,25 +10,45 @@
 
 namespace isbs {
 
-enum class MetricQuantity {
-    overrun_probability,              ///< P(overrun)
-    failure_overrun_probability,      ///< P(attributable overrun): the failure risk
-    overrun_with_faults_probability,  ///< P(overrun, ≥ 1 fault)
-    performance_overrun_probability,  ///< P(overrun, no fault)
-    numerical_failures,               ///< count of runs whose integration failed
-    stop_distance,                    ///< a statistic of the stop distance, m
-    brake_pressure,                   ///< a statistic of the median brake pressure, Pa
+enum class MetricKind {
+    probability,   ///< P(event) per landing over the runs of `scope`, with its interval
+    count,         ///< runs whose integration failed
+    distribution,  ///< a statistic of a per-run value
 };
+
+/// A probability's event.
+enum class MetricEvent { overrun, attributable_overrun };
+
+/// The fault combinations a probability counts its event in (STATISTICS.md).
+enum class MetricScope {
+    every,     ///< all runs (narrowed to no-fault by `stratum = "no-fault"`)
+    acting,    ///< at least one fault that acts in the configuration: the failure risk
+    faulty,    ///< at least one fault
+    no_fault,  ///< no fault: the performance risk
+};
+
+/// A distribution's per-run value.
+enum class MetricValue { stop_distance_m, brake_pressure_median_pa };
 
 enum class MetricStatistic { mean, sd, p50, p90, p95, p99, p999, max, min };
 
+/// One row of the metric table.
+struct MetricInfo {
+    std::string_view name;  ///< the whole name, or the prefix of a distribution's <name>_<statistic>_<unit>
+    std::string_view unit = "";  ///< distributions: the name's suffix
+    MetricKind kind;
+    MetricEvent event = MetricEvent::overrun;       ///< probabilities
+    MetricScope scope = MetricScope::every;         ///< probabilities
+    MetricValue value = MetricValue::stop_distance_m;  ///< distributions
+};
+
 struct Metric {
-    MetricQuantity quantity;
-    std::optional<MetricStatistic> statistic;  ///< stop_distance and brake_pressure only
+    const MetricInfo* info;
+    std::optional<MetricStatistic> statistic;  ///< distributions only
     std::string name;                          ///< as written: stop_distance_p99_m
 
-    bool is_probability() const;
-    /// The metrics a `stratum` may restrict: overrun_probability and the distributions.
+    bool is_probability() const { return info->kind == MetricKind::probability; }
+    /// The metrics a `stratum` may restrict: probabilities over every combination, and distributions.
     bool takes_stratum() const;
 };
 

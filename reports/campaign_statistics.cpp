@@ -74,19 +74,33 @@ double metric_statistic(const DistributionSummary& s, MetricStatistic statistic)
     return std::nan("");  // unreachable: every statistic is handled above
 }
 
-/// The runs' scope of a probability metric, and the event it counts.
-CombinationScope metric_scope(const Campaign& campaign, MetricQuantity quantity, bool no_fault,
-                              Configuration configuration) {
-    switch (quantity) {
-        case MetricQuantity::failure_overrun_probability: return acting_combinations(campaign, configuration);
-        case MetricQuantity::overrun_with_faults_probability: return faulty_combinations();
-        case MetricQuantity::performance_overrun_probability: return no_fault_combination();
-        case MetricQuantity::overrun_probability: return no_fault ? no_fault_combination() : every_combination();
-        case MetricQuantity::numerical_failures:
-        case MetricQuantity::stop_distance:
-        case MetricQuantity::brake_pressure: break;
+/// The fault combinations a probability metric counts its event in.
+CombinationScope metric_scope(const Campaign& campaign, MetricScope scope, bool no_fault, Configuration configuration) {
+    switch (scope) {
+        case MetricScope::acting: return acting_combinations(campaign, configuration);
+        case MetricScope::faulty: return faulty_combinations();
+        case MetricScope::no_fault: return no_fault_combination();
+        case MetricScope::every: return no_fault ? no_fault_combination() : every_combination();
     }
-    return every_combination();  // not a probability: no scope
+    return every_combination();  // unreachable: every scope is handled above
+}
+
+RowPredicate metric_event(MetricEvent event) {
+    switch (event) {
+        case MetricEvent::overrun: return is_overrun_row;
+        case MetricEvent::attributable_overrun: return is_attributable_overrun;
+    }
+    return is_overrun_row;  // unreachable: every event is handled above
+}
+
+/// The summary of a distribution metric's per-run value (of the no-fault stratum's runs, or of all).
+const DistributionSummary& metric_distribution(const ConfigurationStatistics& stats, MetricValue value, bool no_fault) {
+    switch (value) {
+        case MetricValue::stop_distance_m: return no_fault ? stats.no_fault_stop_distance_m : stats.stop_distance_m;
+        case MetricValue::brake_pressure_median_pa:
+            return no_fault ? stats.no_fault_brake_pressure_median_pa : stats.brake_pressure_median_pa;
+    }
+    return stats.stop_distance_m;  // unreachable: every value is handled above
 }
 
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
@@ -97,11 +111,9 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
     const bool no_fault = criterion.stratum == "no-fault";
     const double per = criterion.per == CriterionPer::flight_hour ? 1.0 / campaign.flight_hours : 1.0;
     if (m.is_probability()) {
-        const bool failure = m.quantity == MetricQuantity::failure_overrun_probability;
-        const CombinationScope scope = metric_scope(campaign, m.quantity, no_fault, stats.configuration);
+        const CombinationScope scope = metric_scope(campaign, m.info->scope, no_fault, stats.configuration);
         const ProbabilityEstimate e =
-            event_probability(campaign, strata, rows, criterion.confidence,
-                              failure ? RowPredicate(is_attributable_overrun) : RowPredicate(is_overrun_row), scope);
+            event_probability(campaign, strata, rows, criterion.confidence, metric_event(m.info->event), scope);
         result.value = e.probability * per;
         // A maximum holds when the whole interval is below it; a minimum when it is above.
         if (criterion.max) result.holds = result.holds && e.ci_high * per <= *criterion.max;
@@ -109,13 +121,10 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
         result.bound = criterion.max ? e.ci_high * per : e.ci_low * per;
         return result;
     }
-    if (m.quantity == MetricQuantity::numerical_failures) {
+    if (m.info->kind == MetricKind::count) {
         result.value = static_cast<double>(stats.numerical_failures);
     } else {
-        const bool distance = m.quantity == MetricQuantity::stop_distance;
-        const DistributionSummary& s = distance ? (no_fault ? stats.no_fault_stop_distance_m : stats.stop_distance_m)
-                                                : (no_fault ? stats.no_fault_brake_pressure_median_pa
-                                                            : stats.brake_pressure_median_pa);
+        const DistributionSummary& s = metric_distribution(stats, m.info->value, no_fault);
         result.value = metric_statistic(s, *m.statistic);
         // A statistic over no run, or one the runs cannot define, fails: it never passes as 0.
         if (s.n == 0) result.undefined = "no runs in " + (no_fault ? std::string("stratum no-fault") : "the campaign");
