@@ -18,6 +18,7 @@ add_library(isbs_campaigns
   record_layout.cpp
   record_reader.cpp
   run_record.cpp
+  sample_design.cpp
   sampler.cpp
   shard.cpp
   sobol_sequence.cpp

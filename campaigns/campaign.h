@@ -15,7 +15,15 @@
 
 namespace isbs {
 
-enum class CampaignMode { monte_carlo, stratified, importance };
+/// How runs are drawn and estimated (campaigns/README.md "Modes"): plain Monte Carlo
+/// (with a random, Latin-hypercube or Sobol' design), fault strata, importance sampling
+/// of faults, or a pick-freeze design for Sobol' sensitivity indices.
+enum class CampaignMode { monte_carlo, stratified, importance, sensitivity };
+
+/// Where a monte-carlo campaign's uniforms come from (sample_design.h): independent
+/// streams, or R independent randomisations of a Latin hypercube or a scrambled Sobol'
+/// sequence.
+enum class SampleDesign { random, lhs, sobol };
 
 enum class CriterionPer { landing, flight_hour };
 
@@ -59,6 +67,8 @@ struct CampaignFault {
 struct Criterion {
     std::string name;
     Metric metric;
+    std::string input;               ///< sensitivity indices: the draw's label (sample_design.h)
+    std::string output;              ///< sensitivity indices: stop_distance_m, brake_pressure_median_pa or overrun
     CriterionPer per = CriterionPer::landing;
     std::optional<double> max;
     std::optional<double> min;
@@ -85,6 +95,10 @@ struct Campaign {
     double runway_length_m = 0;
     double overrun_margin_m = 0;     ///< a run ends once it is this far past the runway end
     CampaignMode mode = CampaignMode::monte_carlo;
+    SampleDesign design = SampleDesign::random;   ///< monte-carlo
+    int replicates = 1;              ///< independent randomisations of an lhs or sobol design (runs / replicates each)
+    long base_samples = 0;           ///< sensitivity: N base rows, runs = N (d + 2) with d uncertain draws
+    long bootstrap_resamples = 1000; ///< sensitivity: for the indices' intervals
     int max_order = 2;               ///< stratified
     double bias = 1000;              ///< importance: q = min(bias p, importance_cap)
     double importance_cap = 0.5;
@@ -96,8 +110,17 @@ struct Campaign {
     std::vector<CampaignInput> inputs;
     std::vector<CampaignFault> faults;
     std::vector<Criterion> criteria;
+
+    /// Faults drawn at their own probabilities and every run weighing the same
+    /// (monte-carlo and sensitivity modes): the rows are a plain sample.
+    bool plain_sampling() const { return mode == CampaignMode::monte_carlo || mode == CampaignMode::sensitivity; }
+    /// An lhs or sobol design: intervals come from its independent replicates.
+    bool replicated_design() const { return mode == CampaignMode::monte_carlo && design != SampleDesign::random; }
+    /// The replicate run k belongs to (replicated designs: runs / replicates runs each).
+    int replicate_of(long run) const { return static_cast<int>(run / (runs / replicates)); }
 };
 
 std::string_view mode_name(CampaignMode mode);
+std::string_view design_name(SampleDesign design);
 
 }  // namespace isbs

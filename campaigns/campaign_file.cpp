@@ -11,6 +11,7 @@
 #include "fault_spec.h"
 #include "parameter_table.h"
 #include "runway_conditions.h"
+#include "sample_design.h"
 #include "text.h"
 #include "toml_input.h"
 
@@ -47,7 +48,7 @@ void check_shape(const Context& context, const toml::table& root) {
                {"name", "scenario", "configurations", "runs", "seed", "runway_length_m", "overrun_margin_m", "mode",
                 "max_order", "bias", "importance_cap", "flight_hours", "major_factor", "confidence", "target_half_width",
                 "max_wall_time_s", "allocation", "target_upper", "target_per", "target_configurations", "min_runs",
-                "max_runs"});
+                "max_runs", "design", "replicates", "base_samples", "bootstrap_resamples"});
     for (const char* table : {"set", "inputs"})
         if (const toml::node* node = root.get(table); node && !node->is_table())
             throw InputError(at(context, *node, table), "expected a table");
@@ -95,15 +96,25 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         c.name.find('\\') != std::string::npos)
         throw InputError(at(context, *t.get("name"), "campaign.name"),
                          "must be non-empty, not '.' or '..', and contain no '/' or '\\' (it names the output folder)");
+    if (const toml::node* node = t.get("mode"))
+        c.mode = choice<CampaignMode>(context, *node, "campaign.mode", "mode", "modes",
+                        {{"monte-carlo", CampaignMode::monte_carlo}, {"stratified", CampaignMode::stratified},
+                         {"importance", CampaignMode::importance}, {"sensitivity", CampaignMode::sensitivity}});
     if (const toml::node* node = t.get("allocation"))
         c.allocation = choice<RunAllocation>(context, *node, "campaign.allocation", "allocation", "allocations",
                               {{"equal", RunAllocation::equal}, {"target", RunAllocation::target}});
-    if (c.allocation == RunAllocation::equal)
+    if (c.mode == CampaignMode::sensitivity) {
+        if (const toml::node* node = t.get("runs"))
+            throw InputError(at(context, *node, "campaign.runs"),
+                             "not in mode = \"sensitivity\": give base_samples N, the campaign then runs N (d + 2) "
+                             "landings for its d uncertain draws");
+    } else if (c.allocation == RunAllocation::equal) {
         c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
-    else if (const toml::node* node = t.get("runs"))
+    } else if (const toml::node* node = t.get("runs")) {
         throw InputError(at(context, *node, "campaign.runs"),
                          "not with allocation = \"target\": the allocation sets each stratum's runs (bound them "
                          "with min_runs and max_runs)");
+    }
     c.seed = static_cast<unsigned long long>(
         integer(context, required(context, t, "campaign", "seed"), "campaign.seed", 0, 9007199254740991LL));
     const auto positive = [&](const char* key, double& slot, double min, double max) {
@@ -136,10 +147,6 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         c.max_wall_time_s = seconds;
     }
 
-    if (const toml::node* node = t.get("mode"))
-        c.mode = choice<CampaignMode>(context, *node, "campaign.mode", "mode", "modes",
-                        {{"monte-carlo", CampaignMode::monte_carlo}, {"stratified", CampaignMode::stratified},
-                         {"importance", CampaignMode::importance}});
     if (const toml::node* node = t.get("max_order")) {
         if (c.mode != CampaignMode::stratified)
             throw InputError(at(context, *node, "campaign.max_order"), "only for mode = \"stratified\"");
@@ -183,6 +190,56 @@ void read_allocation(const Context& context, const toml::table& t, Campaign& c) 
     if (c.min_runs > c.max_runs)
         throw InputError(at(context, *t.get("min_runs"), "campaign.min_runs"),
                          "min_runs " + std::to_string(c.min_runs) + " is above max_runs " + std::to_string(c.max_runs));
+}
+
+/// The design keys (after the faults: a sensitivity campaign's runs count its uncertain draws).
+void read_design(const Context& context, const toml::table& t, Campaign& c) {
+    const auto only_in = [&](const char* key, bool allowed, const char* where) {
+        const toml::node* node = t.get(key);
+        if (node && !allowed) throw InputError(at(context, *node, std::string("campaign.") + key), where);
+        return node;
+    };
+    if (const toml::node* node = only_in("design", c.mode == CampaignMode::monte_carlo, "only for mode = \"monte-carlo\""))
+        c.design = choice<SampleDesign>(context, *node, "campaign.design", "design", "designs",
+                                        {{"random", SampleDesign::random}, {"lhs", SampleDesign::lhs},
+                                         {"sobol", SampleDesign::sobol}});
+    const bool randomised = c.design != SampleDesign::random;
+    if (randomised) c.replicates = 16;
+    if (const toml::node* node = only_in("replicates", randomised, "only for design = \"lhs\" or \"sobol\""))
+        c.replicates = static_cast<int>(integer(context, *node, "campaign.replicates", 2, 10000));
+    if (randomised) {
+        const toml::node& runs = *t.get("runs");
+        if (c.runs % c.replicates != 0)
+            throw InputError(at(context, runs, "campaign.runs"),
+                             std::to_string(c.runs) + " runs are not a multiple of replicates = " +
+                                 std::to_string(c.replicates) + " (each replicate is one design of runs / replicates points)");
+        if (c.runs / c.replicates < 2)
+            throw InputError(at(context, runs, "campaign.runs"), "a design needs at least 2 points per replicate");
+        if (const toml::node* node = t.get("target_half_width"))
+            throw InputError(at(context, *node, "campaign.target_half_width"),
+                             std::string("not with design = \"") + std::string(design_name(c.design)) +
+                                 "\": a design is sized in advance, its replicates are only complete at the end");
+    }
+    const bool sensitivity = c.mode == CampaignMode::sensitivity;
+    only_in("bootstrap_resamples", sensitivity, "only for mode = \"sensitivity\"");
+    only_in("base_samples", sensitivity, "only for mode = \"sensitivity\"");
+    if (!sensitivity) return;
+    if (const toml::node* node = t.get("target_half_width"))
+        throw InputError(at(context, *node, "campaign.target_half_width"),
+                         "not in mode = \"sensitivity\": the indices need the whole pick-freeze design");
+    const toml::node& base = required(context, t, "campaign", "base_samples");
+    c.base_samples = integer(context, base, "campaign.base_samples", 2, 10000000);
+    if (const toml::node* node = t.get("bootstrap_resamples"))
+        c.bootstrap_resamples = integer(context, *node, "campaign.bootstrap_resamples", 1, 100000);
+    const auto inputs = static_cast<long>(uncertain_draw_labels(c).size());
+    if (inputs == 0)
+        throw InputError(at(context, base, "campaign.base_samples"),
+                         "nothing is uncertain: give [inputs] distributions or fault probabilities below 1");
+    if (c.base_samples * (inputs + 2) > 100000000)
+        throw InputError(at(context, base, "campaign.base_samples"),
+                         std::to_string(c.base_samples) + " base rows × (" + std::to_string(inputs) +
+                             " inputs + 2) exceed 100000000 landings per configuration");
+    c.runs = c.base_samples * (inputs + 2);
 }
 
 /// Each stratum's runs from the allocation (once the faults are known); `runs` becomes the largest.
@@ -252,6 +309,16 @@ void read_inputs(const Context& context, const toml::table& inputs, Campaign& c)
         }
         c.inputs.push_back(std::move(input));
     }
+    // A drawn runway condition sets all four magic-formula coefficients of the plant.
+    const auto drawn = [&](std::string_view key) {
+        return std::any_of(c.inputs.begin(), c.inputs.end(), [&](const CampaignInput& i) { return i.key == key; });
+    };
+    if (!drawn("runway")) return;
+    for (const char* key : {"runway.B", "runway.C", "runway.D", "runway.E"})
+        if (drawn(key))
+            throw InputError(at(context, *inputs.get(key), std::string("inputs.") + key),
+                             "the runway condition drawn by inputs.runway sets this coefficient in every run; scatter "
+                             "it without inputs.runway (set the condition's coefficients in [set])");
 }
 
 void read_fault(const Context& context, const toml::table& t, std::size_t index, Campaign& c) {
@@ -340,9 +407,38 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
     c.faults.push_back(std::move(fault));
 }
 
+/// A Sobol' index criterion's `input` (an uncertain draw) and `output`; refused on other metrics.
+void read_index_target(const Context& context, const toml::table& t, const std::string& prefix, const Campaign& c,
+                       Criterion& criterion) {
+    const bool index = criterion.metric.is_sobol_index();
+    if (!index) {
+        for (const char* key : {"input", "output"})
+            if (const toml::node* node = t.get(key))
+                throw InputError(at(context, *node, prefix + "." + key), "only for first_order_index and total_index");
+        return;
+    }
+    if (c.mode != CampaignMode::sensitivity)
+        throw InputError(at(context, *t.get("metric"), prefix + ".metric"),
+                         criterion.metric.name + " needs mode = \"sensitivity\"");
+    const std::vector<std::string> labels = uncertain_draw_labels(c);
+    const toml::node& input = required(context, t, prefix, "input");
+    criterion.input = text(context, input, prefix + ".input");
+    if (std::find(labels.begin(), labels.end(), criterion.input) == labels.end())
+        throw InputError(at(context, input, prefix + ".input"),
+                         "'" + criterion.input + "' is not an uncertain input of this campaign (inputs: " +
+                             join(labels, ", ") + ")");
+    const toml::node& output = required(context, t, prefix, "output");
+    criterion.output = text(context, output, prefix + ".output");
+    const std::vector<std::string>& outputs = sensitivity_output_names();
+    if (std::find(outputs.begin(), outputs.end(), criterion.output) == outputs.end())
+        throw InputError(at(context, output, prefix + ".output"),
+                         "unknown output '" + criterion.output + "' (outputs: " + join(outputs, ", ") + ")");
+}
+
 void read_criterion(const Context& context, const toml::table& t, std::size_t index, Campaign& c) {
     const std::string prefix = "criteria[" + std::to_string(index + 1) + "]";
-    check_keys(context, t, prefix, {"name", "metric", "per", "max", "min", "confidence", "stratum", "configuration"});
+    check_keys(context, t, prefix,
+               {"name", "metric", "per", "max", "min", "confidence", "stratum", "configuration", "input", "output"});
     Criterion criterion;
     criterion.line = static_cast<int>(t.source().begin.line);
     criterion.name = text(context, required(context, t, prefix, "name"), prefix + ".name");
@@ -353,6 +449,7 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
         throw InputError(at(context, metric, prefix + ".metric"),
                          "unknown metric '" + metric_name + "' (metrics: " + metric_names() + ")");
     criterion.metric = *parsed;
+    read_index_target(context, t, prefix, c, criterion);
     const bool probability = criterion.metric.is_probability();
     if (const toml::node* node = t.get("per")) {
         criterion.per = choice<CriterionPer>(context, *node, prefix + ".per", "", "per",
@@ -378,6 +475,9 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
             throw InputError(at(context, *t.get("name"), prefix + ".name"),
                              "a criterion of this name is already declared on line " + std::to_string(earlier.line));
     criterion.confidence = c.confidence;
+    if (const toml::node* node = t.get("confidence"); node && criterion.metric.is_sobol_index())
+        throw InputError(at(context, *node, prefix + ".confidence"),
+                         "a Sobol' index's interval is at campaign.confidence (its bootstrap's)");
     if (const toml::node* node = t.get("confidence")) {
         criterion.confidence = number(context, *node, prefix + ".confidence");
         if (!(criterion.confidence >= 0.5 && criterion.confidence <= 0.999999))
@@ -420,6 +520,16 @@ std::string_view mode_name(CampaignMode mode) {
         case CampaignMode::monte_carlo: return "monte-carlo";
         case CampaignMode::stratified: return "stratified";
         case CampaignMode::importance: return "importance";
+        case CampaignMode::sensitivity: return "sensitivity";
+    }
+    return "unknown";
+}
+
+std::string_view design_name(SampleDesign design) {
+    switch (design) {
+        case SampleDesign::random: return "random";
+        case SampleDesign::lhs: return "lhs";
+        case SampleDesign::sobol: return "sobol";
     }
     return "unknown";
 }
@@ -457,6 +567,7 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
         for (const toml::node& criterion : *criteria->as_array())
             read_criterion(context, *criterion.as_table(), index++, c);
     }
+    read_design(context, campaign, c);
     allocate(context, campaign, c);
     return c;
 }

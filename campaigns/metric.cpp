@@ -24,6 +24,9 @@ constexpr std::array kMetrics = {
                .value = MetricValue::stop_distance_m},
     MetricInfo{.name = "brake_pressure", .unit = "pa", .kind = MetricKind::distribution,
                .value = MetricValue::brake_pressure_median_pa},
+    // Sobol' indices of a criterion's `input` on its `output` (sensitivity mode)
+    MetricInfo{.name = "first_order_index", .kind = MetricKind::sobol_index, .index = MetricIndex::first},
+    MetricInfo{.name = "total_index", .kind = MetricKind::sobol_index, .index = MetricIndex::total},
 };
 
 constexpr std::array kStatistics = {
@@ -52,6 +55,11 @@ std::optional<Metric> parse_metric(std::string_view name) {
                 return Metric{&q, statistic, std::string(name)};
     }
     return std::nullopt;
+}
+
+const std::vector<std::string>& sensitivity_output_names() {
+    static const std::vector<std::string> outputs = {"stop_distance_m", "brake_pressure_median_pa", "overrun"};
+    return outputs;
 }
 
 const std::string& metric_names() {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace isbs {
 
@@ -14,7 +15,11 @@ enum class MetricKind {
     probability,   ///< P(event) per landing over the runs of `scope`, with its interval
     count,         ///< runs whose integration failed
     distribution,  ///< a statistic of a per-run value
+    sobol_index,   ///< a Sobol' index of one input on one output (sensitivity mode), with its interval
 };
+
+/// A Sobol' index's order.
+enum class MetricIndex { first, total };
 
 /// A probability's event.
 enum class MetricEvent { overrun, attributable_overrun };
@@ -40,6 +45,7 @@ struct MetricInfo {
     MetricEvent event = MetricEvent::overrun;       ///< probabilities
     MetricScope scope = MetricScope::every;         ///< probabilities
     MetricValue value = MetricValue::stop_distance_m;  ///< distributions
+    MetricIndex index = MetricIndex::first;            ///< Sobol' indices
 };
 
 struct Metric {
@@ -48,12 +54,16 @@ struct Metric {
     std::string name;                          ///< as written: stop_distance_p99_m
 
     bool is_probability() const { return info->kind == MetricKind::probability; }
+    bool is_sobol_index() const { return info->kind == MetricKind::sobol_index; }
     /// The metrics a `stratum` may restrict: probabilities over every combination, and distributions.
     bool takes_stratum() const;
 };
 
 /// The metric of `name`; nullopt for an unknown one.
 std::optional<Metric> parse_metric(std::string_view name);
+
+/// The outputs a Sobol' index is of (a criterion's `output`), in report order.
+const std::vector<std::string>& sensitivity_output_names();
 
 /// Every metric name, for help and error texts.
 const std::string& metric_names();

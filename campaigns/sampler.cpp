@@ -3,26 +3,11 @@
 #include <algorithm>
 
 #include "parameter_table.h"
-#include "random_stream.h"
 
 namespace isbs {
-namespace {
 
-/// The first uniform of a stream for run k.
-double draw(unsigned long long seed, std::uint64_t stream, long run) {
-    return RandomStream(seed, stream, static_cast<std::uint64_t>(run)).uniform();
-}
-
-}  // namespace
-
-RunSampler::RunSampler(const Campaign& campaign) : campaign_(campaign) {
-    for (const CampaignInput& input : campaign.inputs) input_streams_.push_back(stream_id("input:" + input.key));
+RunSampler::RunSampler(const Campaign& campaign) : campaign_(campaign), uniforms_(campaign) {
     for (const CampaignFault& fault : campaign.faults) {
-        const std::string prefix = "fault:" + fault.name + ":";
-        FaultStreams streams{stream_id(prefix + "present"), stream_id(prefix + "onset"), stream_id(prefix + "mode"), {}};
-        for (const FaultParameterDraw& parameter : fault.parameters)
-            streams.parameters.push_back(stream_id(prefix + parameter.key));
-        fault_streams_.push_back(std::move(streams));
         const double p = fault.probability;
         sampling_probability_.push_back(campaign.mode == CampaignMode::importance
                                             ? std::max(p, std::min(campaign.bias * p, campaign.importance_cap))
@@ -31,23 +16,25 @@ RunSampler::RunSampler(const Campaign& campaign) : campaign_(campaign) {
 }
 
 void RunSampler::sample(const Stratum& stratum, long run, SampledRun& out) const {
-    const auto seed = campaign_.seed;
     out.weight = 1.0;
     out.spec.plant = campaign_.scenario.parameters;
     out.spec.runway.clear();
     out.spec.faults.clear();
+    out.uniforms.resize(uniforms_.draws());
+    uniforms_.fill(run, out.uniforms, out.design_scratch);
+    std::size_t next_draw = 0;  // in run_draws order
+    const auto u = [&] { return out.uniforms[next_draw++]; };
 
     // Uncertain inputs: the plant only (the controller keeps the scenario's values).
     out.inputs.resize(campaign_.inputs.size());
     for (std::size_t i = 0; i < campaign_.inputs.size(); ++i) {
         const CampaignInput& input = campaign_.inputs[i];
-        const double u = draw(seed, input_streams_[i], run);
         if (input.is_runway()) {
-            const std::size_t category = sample_category(input.distribution, u);
+            const std::size_t category = sample_category(input.distribution, u());
             out.inputs[i] = static_cast<double>(category);
             out.spec.runway = input.distribution.names[category];
         } else {
-            out.inputs[i] = isbs::sample(input.distribution, u);
+            out.inputs[i] = isbs::sample(input.distribution, u());
             find_parameter(input.key)->field(out.spec.plant) = out.inputs[i];
         }
     }
@@ -56,22 +43,22 @@ void RunSampler::sample(const Stratum& stratum, long run, SampledRun& out) const
     out.faults.resize(campaign_.faults.size());
     for (std::size_t f = 0; f < campaign_.faults.size(); ++f) {
         const CampaignFault& fault = campaign_.faults[f];
-        const FaultStreams& streams = fault_streams_[f];
         FaultDraw& d = out.faults[f];
+        const double u_present = u();
         if (stratum.sampled_faults) {
             const double q = sampling_probability_[f];
-            d.present = draw(seed, streams.present, run) < q;
+            d.present = u_present < q;
             const double p = fault.probability;
             if (campaign_.mode == CampaignMode::importance) out.weight *= d.present ? p / q : (1.0 - p) / (1.0 - q);
         } else {
             d.present = std::find(stratum.forced.begin(), stratum.forced.end(), static_cast<int>(f)) != stratum.forced.end();
         }
-        d.onset_s = isbs::sample(fault.onset_s, draw(seed, streams.onset, run));
+        d.onset_s = isbs::sample(fault.onset_s, u());
         FaultSpec spec = default_fault(fault.kind);
         spec.onset_s = d.onset_s;
         std::size_t severity = 0;
         for (std::size_t k = 0; k < fault.parameters.size(); ++k) {
-            const double value = isbs::sample(fault.parameters[k].distribution, draw(seed, streams.parameters[k], run));
+            const double value = isbs::sample(fault.parameters[k].distribution, u());
             if (fault.parameters[k].key == "value") {
                 spec.mode_value = value;
             } else {
@@ -79,7 +66,7 @@ void RunSampler::sample(const Stratum& stratum, long run, SampledRun& out) const
             }
         }
         if (!fault.mode.names.empty()) {
-            const std::string& mode = fault.mode.names[sample_category(fault.mode, draw(seed, streams.mode, run))];
+            const std::string& mode = fault.mode.names[sample_category(fault.mode, u())];
             set_fault_parameter(spec, "mode", mode, {});
             const SensorModeInfo& info = fault_info(fault.kind).modes[static_cast<std::size_t>(spec.mode)];
             if (info.value_unit.empty()) spec.mode_value = 0.0;  // stuck, dropout: no value

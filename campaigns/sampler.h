@@ -1,15 +1,17 @@
 #pragma once
-// Run k's random inputs as a pure function of (campaign seed, k, stream): each
-// uncertain input and each fault's presence, onset, severities and sensor mode has
-// its own counter-based stream (random_stream.h), so that adding an input or a
-// fault leaves every other draw of run k unchanged. A stratum forces its faults
-// present and the others absent; onsets and severities are still drawn.
+// Run k's random inputs as a pure function of (campaign seed, k): each uncertain
+// input and each fault's presence, onset, severities and sensor mode is its
+// distribution's quantile at one uniform of the run (sample_design.h: by default
+// its own counter-based stream, so that adding an input or a fault leaves every
+// other draw of run k unchanged). A stratum forces its faults present and the
+// others absent; onsets and severities are still drawn.
 
 #include <vector>
 
 #include "campaign.h"
 #include "run.h"
 #include "run_record.h"
+#include "sample_design.h"
 #include "strata.h"
 
 namespace isbs {
@@ -21,6 +23,8 @@ struct SampledRun {
     std::vector<double> inputs;         ///< per campaign input (runway: category index)
     std::vector<FaultDraw> faults;      ///< per campaign fault
     RunSpec spec;                       ///< the plant, runway and present faults (configuration unset)
+    std::vector<double> uniforms;       ///< u_i of each draw (sample_design.h)
+    std::vector<double> design_scratch;
 };
 
 class RunSampler {
@@ -35,12 +39,7 @@ public:
 
 private:
     const Campaign& campaign_;
-    std::vector<std::uint64_t> input_streams_;
-    struct FaultStreams {
-        std::uint64_t present, onset, mode;
-        std::vector<std::uint64_t> parameters;
-    };
-    std::vector<FaultStreams> fault_streams_;
+    RunUniforms uniforms_;
     std::vector<double> sampling_probability_;
 };
 

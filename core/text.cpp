@@ -41,4 +41,10 @@ std::string xml_escape(std::string_view text) {
     return escaped;
 }
 
+std::string join(const std::vector<std::string>& items, std::string_view separator) {
+    std::string text;
+    for (std::size_t i = 0; i < items.size(); ++i) text += (i == 0 ? "" : std::string(separator)) + items[i];
+    return text;
+}
+
 }  // namespace isbs

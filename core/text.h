@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace isbs {
 
@@ -33,5 +34,8 @@ std::string significant_text(double value, int digits);
 /// Text for XML or HTML content and attribute values: & < > " ' as references, and
 /// the control characters XML 1.0 forbids (all below U+0020 but tab, LF, CR) as U+FFFD.
 std::string xml_escape(std::string_view text);
+
+/// The items with `separator` between them: the lists of allowed values in messages.
+std::string join(const std::vector<std::string>& items, std::string_view separator);
 
 }  // namespace isbs

@@ -9,6 +9,7 @@ add_library(isbs_reports
   cut_sets_csv.cpp
   fault_tree_xml.cpp
   html_report.cpp
+  html_text.cpp
   intervals.cpp
   junit_xml.cpp
   landing_json.cpp
@@ -16,6 +17,8 @@ add_library(isbs_reports
   quantiles.cpp
   risk.cpp
   runs_csv.cpp
+  sensitivity_analysis.cpp
+  sensitivity_html.cpp
   sobol_indices.cpp
   stopping_rule.cpp
   subset_estimate.cpp

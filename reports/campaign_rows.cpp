@@ -71,6 +71,10 @@ CombinationScope acting_combinations(const Campaign& campaign, Configuration con
 EventTally::EventTally(const Campaign& campaign, const std::vector<Stratum>& strata, RowPredicate event,
                        CombinationScope scope)
     : campaign_(campaign), event_(std::move(event)), scope_(scope) {
+    if (campaign.replicated_design()) {
+        replicate_events_.assign(static_cast<std::size_t>(campaign.replicates), 0);
+        replicate_trials_.assign(static_cast<std::size_t>(campaign.replicates), 0);
+    }
     if (campaign.mode != CampaignMode::stratified) return;
     stratum_index_.assign(strata.size(), -1);
     for (std::size_t s = 0; s < strata.size(); ++s) {
@@ -82,8 +86,13 @@ EventTally::EventTally(const Campaign& campaign, const std::vector<Stratum>& str
 
 void EventTally::add(const Row& row) {
     ++trials_;
+    const bool event = scope_.contains(row.fault_mask) && event_(row);
+    if (!replicate_trials_.empty()) {
+        const auto r = static_cast<std::size_t>(campaign_.replicate_of(row.run));
+        ++replicate_trials_[r];
+        replicate_events_[r] += event ? 1 : 0;
+    }
     if (!scope_.contains(row.fault_mask)) return;
-    const bool event = event_(row);
     events_ += event ? 1 : 0;
     CombinationCount* count = nullptr;
     if (campaign_.mode == CampaignMode::stratified) {
@@ -117,7 +126,8 @@ ProbabilityEstimate EventTally::estimate(double confidence) const {
         e.method = "structural zero: no fault combination it can occur in (no campaign fault acts here)";
         return e;
     }
-    if (campaign_.mode == CampaignMode::monte_carlo) {
+    if (campaign_.replicated_design()) return replicate_estimate(e);
+    if (campaign_.plain_sampling()) {
         const Interval ci = clopper_pearson(e.events, e.trials, confidence);
         e.probability = e.trials > 0 ? static_cast<double>(e.events) / static_cast<double>(e.trials) : 0.0;
         e.ci_low = ci.low;
@@ -134,6 +144,40 @@ ProbabilityEstimate EventTally::estimate(double confidence) const {
     e.method = campaign_.mode == CampaignMode::stratified
                    ? "stratified, Bonferroni-combined Clopper-Pearson"
                    : "importance sampling grouped by fault combination, Bonferroni-combined Clopper-Pearson";
+    return e;
+}
+
+ProbabilityEstimate EventTally::replicate_estimate(ProbabilityEstimate e) const {
+    // Each complete replicate's frequency is an unbiased estimate (every point of a
+    // randomised design is uniform); the R are independent: a t-interval.
+    std::vector<double> frequencies;
+    const long points = campaign_.runs / campaign_.replicates;
+    for (std::size_t r = 0; r < replicate_trials_.size(); ++r)
+        if (replicate_trials_[r] == points)
+            frequencies.push_back(static_cast<double>(replicate_events_[r]) / static_cast<double>(points));
+    const MeanInterval t = mean_interval(frequencies, e.confidence);
+    const std::string design(design_name(campaign_.design));
+    e.probability = frequencies.empty() ? 0.0 : t.mean;
+    if (frequencies.size() >= 2 && t.high > t.low) {
+        e.ci_low = std::max(0.0, t.low);
+        e.ci_high = std::min(1.0, t.high);
+        e.method = "Student-t over " + std::to_string(frequencies.size()) + " independent " + design + " replicates";
+        return e;
+    }
+    // Every complete replicate saw the same frequency (0 when the event is rare): the
+    // t-interval has no spread to go on. Clopper–Pearson over the pooled runs stands in:
+    // exact for independent runs; a Latin hypercube's variance is at most n/(n − 1)
+    // times theirs (Owen 1997), a scrambled net's at most a constant that can exceed 1,
+    // so under these designs it is approximate, and the method says which it is.
+    const long trials = points * static_cast<long>(frequencies.size());
+    long events = 0;
+    for (std::size_t r = 0; r < replicate_trials_.size(); ++r)
+        if (replicate_trials_[r] == points) events += replicate_events_[r];
+    const Interval ci = clopper_pearson(events, trials, e.confidence);
+    e.ci_low = ci.low;
+    e.ci_high = ci.high;
+    e.method = "Clopper-Pearson over the pooled runs of " + std::to_string(frequencies.size()) + " " + design +
+               " replicates (the replicates do not differ: no spread for a t-interval)";
     return e;
 }
 

@@ -89,7 +89,7 @@ struct CombinationCount {
 
 /// The counts of one event by fault combination in scope: the strata (stratified mode,
 /// every one in scope, also without runs), or the combinations the rows hold, by mask
-/// (the other modes). Rows can be added block by block (the stopping rule adds each
+/// (the other modes), and by replicate under an lhs or sobol design. Rows can be added block by block (the stopping rule adds each
 /// block's, in O(block)); the counts are integers, the same however the rows came.
 class EventTally {
 public:
@@ -106,10 +106,14 @@ public:
     ProbabilityEstimate estimate(double confidence) const;
 
 private:
+    /// The interval from the complete replicates of an lhs or sobol design.
+    ProbabilityEstimate replicate_estimate(ProbabilityEstimate e) const;
+
     const Campaign& campaign_;
     RowPredicate event_;
     CombinationScope scope_;
     long events_ = 0, trials_ = 0;
+    std::vector<long> replicate_events_, replicate_trials_;  ///< replicated designs: by replicate
     std::vector<long> stratum_index_;                      ///< stratified: stratum → counts_ index, −1 out of scope
     std::vector<CombinationCount> counts_;                 ///< stratified: by stratum
     std::map<std::uint64_t, CombinationCount> by_mask_;    ///< the other modes

@@ -7,6 +7,7 @@
 
 #include "engine.h"
 #include "quantiles.h"
+#include "sample_design.h"
 #include "campaign_rows.h"
 
 namespace isbs {
@@ -103,6 +104,33 @@ const DistributionSummary& metric_distribution(const ConfigurationStatistics& st
     return stats.stop_distance_m;  // unreachable: every value is handled above
 }
 
+/// A Sobol' index criterion: a maximum holds when the index's whole interval is below it, a minimum when above.
+CriterionResult evaluate_index(const Campaign& campaign, const ConfigurationStatistics& stats, const Criterion& criterion,
+                               CriterionResult result) {
+    const auto output = std::find_if(stats.sensitivity.begin(), stats.sensitivity.end(),
+                                     [&](const OutputSensitivity& o) { return o.output == criterion.output; });
+    const std::vector<std::string> labels = uncertain_draw_labels(campaign);
+    const auto input = static_cast<std::size_t>(std::find(labels.begin(), labels.end(), criterion.input) - labels.begin());
+    if (output == stats.sensitivity.end() || !output->undefined.empty() || input >= output->indices.size()) {
+        result.undefined = output == stats.sensitivity.end() ? "no sensitivity analysis" : output->undefined;
+        result.value = std::nan("");
+        result.holds = false;
+        return result;
+    }
+    const SobolIndexEstimate& e = output->indices[input];
+    const bool first = criterion.metric.info->index == MetricIndex::first;
+    result.value = first ? e.first : e.total;
+    const Interval ci = first ? e.first_ci : e.total_ci;
+    if (criterion.max) result.holds = result.holds && ci.high <= *criterion.max;
+    if (criterion.min) result.holds = result.holds && ci.low >= *criterion.min;
+    result.bound = criterion.max ? ci.high : ci.low;
+    if (std::isnan(result.value)) {
+        result.undefined = "the index is undefined (the output does not vary in every block)";
+        result.holds = false;
+    }
+    return result;
+}
+
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
                          const ConfigurationStatistics& stats,
                          const Criterion& criterion) {
@@ -121,6 +149,7 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
         result.bound = criterion.max ? e.ci_high * per : e.ci_low * per;
         return result;
     }
+    if (m.is_sobol_index()) return evaluate_index(campaign, stats, criterion, result);
     if (m.info->kind == MetricKind::count) {
         result.value = static_cast<double>(stats.numerical_failures);
     } else {
@@ -162,7 +191,7 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
         }
     }
     const std::vector<double> weights = row_weights(campaign, strata, rows, runs_done);
-    const bool equal_weights = campaign.mode == CampaignMode::monte_carlo;
+    const bool equal_weights = campaign.plain_sampling();
     std::vector<Value> distance, pressure, distance_nf, pressure_nf;
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const Row& row = rows[i];
@@ -238,6 +267,26 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     return s;
 }
 
+/// The mean of a − b over paired runs with its t-interval: over the runs, or, under an
+/// lhs or sobol design, over the replicates' means (the runs of one are not independent).
+MeanInterval stop_distance_difference(const Campaign& campaign, const Rows& rows, const std::vector<double>& a,
+                                      const std::vector<double>& b) {
+    if (!campaign.replicated_design()) return paired_mean_difference(a, b, campaign.confidence);
+    std::vector<double> sums(static_cast<std::size_t>(campaign.replicates), 0.0);
+    std::vector<long> counts(sums.size(), 0);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const auto r = static_cast<std::size_t>(campaign.replicate_of(rows[i].run));
+        sums[r] += a[i] - b[i];
+        ++counts[r];
+    }
+    std::vector<double> means;
+    for (std::size_t r = 0; r < sums.size(); ++r)
+        if (counts[r] == campaign.runs / campaign.replicates) means.push_back(sums[r] / static_cast<double>(counts[r]));
+    MeanInterval interval = mean_interval(means, campaign.confidence);
+    interval.n = static_cast<long>(rows.size());
+    return interval;
+}
+
 }  // namespace
 
 CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
@@ -246,9 +295,18 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoin
     const std::vector<Stratum> strata = campaign_strata(campaign);
     result.residual_mass = residual_mass(campaign);
     const std::vector<Rows> rows = read_rows(campaign, checkpoint, runs_done);
-    for (std::size_t c = 0; c < campaign.configurations.size(); ++c)
+    for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
+        if (campaign.mode != CampaignMode::sensitivity) {
+            result.configurations.push_back(
+                configuration_statistics(campaign, strata, rows[c], runs_done, campaign.configurations[c]));
+            continue;
+        }
+        const Rows independent(rows[c].begin(), rows[c].begin() + std::min<long>(static_cast<long>(rows[c].size()),
+                                                                                  2 * campaign.base_samples));
         result.configurations.push_back(
-            configuration_statistics(campaign, strata, rows[c], runs_done, campaign.configurations[c]));
+            configuration_statistics(campaign, strata, independent, runs_done, campaign.configurations[c]));
+        result.configurations.back().sensitivity = sensitivity_analysis(campaign, rows[c], runs_done);
+    }
 
     for (std::size_t a = 0; a < rows.size(); ++a)
         for (std::size_t b = a + 1; b < rows.size(); ++b) {
@@ -262,7 +320,7 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoin
                 p.only_a_overruns += rows[a][i].overrun && !rows[b][i].overrun ? 1 : 0;
                 p.only_b_overruns += rows[b][i].overrun && !rows[a][i].overrun ? 1 : 0;
             }
-            p.stop_distance_difference_m = paired_mean_difference(da, db, campaign.confidence);
+            p.stop_distance_difference_m = stop_distance_difference(campaign, rows[a], da, db);
             p.mcnemar_p = mcnemar_exact_p(p.only_a_overruns, p.only_b_overruns);
             result.comparisons.push_back(p);
         }

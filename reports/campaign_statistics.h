@@ -17,6 +17,7 @@
 #include "cut_sets.h"
 #include "intervals.h"
 #include "risk.h"
+#include "sensitivity_analysis.h"
 #include "strata.h"
 
 namespace isbs {
@@ -92,6 +93,9 @@ struct ConfigurationStatistics {
     std::vector<ExceedancePoint> exceedance;    ///< P(stop distance > d)
     std::vector<HazardClass> hazards;
     std::vector<SingleFailureCheck> single_failures;
+    /// Sensitivity mode: the Sobol' indices of each output. The statistics above are then
+    /// of the blocks A and B only (2N independent runs; the A_B rows repeat their inputs).
+    std::vector<OutputSensitivity> sensitivity;
 };
 
 struct PairedComparison {

@@ -14,7 +14,7 @@ FailureCutSets failure_cut_sets(const Campaign& campaign, const std::vector<Stra
     FailureCutSets result;
     result.unsampled_mass = bound.residual_mass;
     result.upper = bound.high;
-    result.method = campaign.mode == CampaignMode::monte_carlo
+    result.method = campaign.plain_sampling()
                         ? "runs grouped by fault combination (post-stratified), Bonferroni-combined Clopper-Pearson"
                         : "by fault combination, Bonferroni-combined Clopper-Pearson";
     for (std::size_t i = 0; i < counts.size(); ++i) {

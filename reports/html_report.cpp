@@ -9,9 +9,11 @@
 #include "configurations.h"
 #include "cut_sets_csv.h"
 #include "fault_tree_xml.h"
+#include "html_text.h"
 #include "engine.h"
 #include "junit_xml.h"
 #include "runs_csv.h"
+#include "sensitivity_html.h"
 #include "svg_plot.h"
 #include "tyre.h"
 #include "text.h"
@@ -19,16 +21,8 @@
 namespace isbs {
 namespace {
 
-/// Fixed precision for every number the report shows (golden-file stable).
-std::string num(double value, int significant = 4) {
-    if (std::isnan(value)) return "–";
-    if (std::isinf(value)) return value > 0 ? "∞" : "−∞";
-    return significant_text(value, significant);
-}
-
-std::string interval(const ProbabilityEstimate& e) {
-    return num(e.probability) + " <span class=dim>[" + num(e.ci_low) + ", " + num(e.ci_high) + "]</span>";
-}
+std::string num(double value, int significant = 4) { return html_number(value, significant); }
+std::string interval(const ProbabilityEstimate& e) { return html_interval(e); }
 
 std::string config_id(Configuration c) { return std::string(configuration_info(c).id); }
 
@@ -116,7 +110,17 @@ void write_campaign(std::ostream& out, const Campaign& c) {
         << ")</span></td></tr><tr><th>scenario</th><td>" << xml_escape(c.scenario.name) << "</td></tr><tr><th>seed</th><td>"
         << c.seed << "</td></tr><tr><th>mode</th><td>" << mode_name(c.mode)
         << (c.mode == CampaignMode::stratified ? ", fault combinations up to order " + std::to_string(c.max_order) : "")
-        << (c.mode == CampaignMode::importance ? ", bias " + num(c.bias) : "") << "</td></tr><tr><th>runs</th><td>"
+        << (c.mode == CampaignMode::importance ? ", bias " + num(c.bias) : "")
+        << (c.replicated_design() ? ", design " + std::string(design_name(c.design)) + " in " +
+                                        std::to_string(c.replicates) + " independent replicates of " +
+                                        std::to_string(c.runs / c.replicates) +
+                                        " runs (probability and mean intervals: Student-t over the replicates)"
+                                  : "")
+        << (c.mode == CampaignMode::sensitivity ? ", pick-freeze design of " + std::to_string(c.base_samples) +
+                                                      " base rows (statistics below: blocks A and B, " +
+                                                      std::to_string(2 * c.base_samples) + " independent runs)"
+                                                : "")
+        << "</td></tr><tr><th>runs</th><td>"
         << runs_text(c) << "</td></tr>"
         << "<tr><th>configurations</th><td>";
     for (const auto k : c.configurations) out << config_id(k) << " ";
@@ -158,7 +162,7 @@ void write_cut_sets(std::ostream& out, const Campaign& campaign, const CampaignS
             continue;
         }
         out << cuts.cut_set_count << " cut sets; ";
-        if (campaign.mode == CampaignMode::monte_carlo)
+        if (campaign.plain_sampling())
             out << "their contributions, post-stratified by fault combination, sum to " << num(cuts.estimate)
                 << " (upper bound " << num(cuts.upper) << ") per landing; the failure risk above is the plain k/n";
         else
@@ -434,11 +438,14 @@ void write_html_report(std::ostream& out, const Campaign& campaign, const Checkp
     write_style(out);
     out << "</head>\n<body>\n<h1>isbs campaign report: " << xml_escape(campaign.name) << "</h1>\n"
         << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
-           "<a href=\"#statistics\">statistics</a> · <a href=\"#plots\">plots</a> · <a href=\"#worst\">worst runs</a> · "
+           "<a href=\"#statistics\">statistics</a> · "
+        << (campaign.mode == CampaignMode::sensitivity ? "<a href=\"#sensitivity\">sensitivity</a> · " : "")
+        << "<a href=\"#plots\">plots</a> · <a href=\"#worst\">worst runs</a> · "
            "<a href=\"#provenance\">provenance</a></p>\n";
     write_verdict(out, statistics);
     write_campaign(out, campaign);
     write_statistics(out, campaign, statistics);
+    if (campaign.mode == CampaignMode::sensitivity) write_sensitivity_section(out, campaign, statistics);
     write_plots(out, campaign, statistics, rows);
     write_worst_runs(out, campaign, rows, worst_runs);
     write_provenance(out, provenance);

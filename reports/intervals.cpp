@@ -105,17 +105,21 @@ double mcnemar_exact_p(long only_a, long only_b) {
     return std::min(1.0, 2.0 * tail);
 }
 
-MeanInterval paired_mean_difference(std::span<const double> a, std::span<const double> b, double confidence) {
+MeanInterval mean_interval(std::span<const double> values, double confidence) {
     const double alpha = miss_probability(confidence);
-    require(a.size() == b.size(), "paired samples must have the same length");
-    std::vector<double> differences(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) differences[i] = a[i] - b[i];
-    const Moments m = moments_in_order(differences);
+    const Moments m = moments_in_order(values);
     if (m.n < 2) return {m.mean, -kInfinity, kInfinity, m.n};
     const boost::math::students_t_distribution<double> t(static_cast<double>(m.n - 1));
     const double half_width =
         boost::math::quantile(boost::math::complement(t, 0.5 * alpha)) * m.sd / std::sqrt(static_cast<double>(m.n));
     return {m.mean, m.mean - half_width, m.mean + half_width, m.n};
+}
+
+MeanInterval paired_mean_difference(std::span<const double> a, std::span<const double> b, double confidence) {
+    require(a.size() == b.size(), "paired samples must have the same length");
+    std::vector<double> differences(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) differences[i] = a[i] - b[i];
+    return mean_interval(differences, confidence);
 }
 
 }  // namespace isbs

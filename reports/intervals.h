@@ -87,11 +87,13 @@ struct MeanInterval {
     long n;
 };
 
-/// Student-t interval for the mean of the paired differences d_i = a_i − b_i:
-///   mean ± t_{1−α/2, n−1} · s_d / √n,   s_d the (n − 1) standard deviation.
-/// Exact for normal differences, asymptotically valid otherwise. With n = 1 the
-/// spread is unknown: the interval is (−∞, +∞) around the one difference; with
-/// n = 0 the mean is NaN too.
+/// Student-t interval for the mean of independent values x_i:
+///   mean ± t_{1−α/2, n−1} · s / √n,   s the (n − 1) standard deviation.
+/// Exact for normal values, asymptotically valid otherwise. With n = 1 the spread is
+/// unknown: the interval is (−∞, +∞) around the one value; with n = 0 the mean is NaN too.
+MeanInterval mean_interval(std::span<const double> values, double confidence);
+
+/// mean_interval of the paired differences d_i = a_i − b_i.
 MeanInterval paired_mean_difference(std::span<const double> a, std::span<const double> b, double confidence);
 
 }  // namespace isbs

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "configurations.h"
+#include "sample_design.h"
 
 namespace isbs {
 namespace {
@@ -39,6 +40,25 @@ Json probability_json(const ProbabilityEstimate& e) {
 
 std::string id(Configuration c) { return std::string(configuration_info(c).id); }
 
+Json interval_json(const Interval& ci) { return Json::array({ci.low, ci.high}); }
+
+/// sensitivity.<output>.<input> = {first, first_ci, total, total_ci}; an output without
+/// indices is {"undefined": why}.
+Json sensitivity_json(const std::vector<OutputSensitivity>& outputs, const std::vector<std::string>& inputs) {
+    Json j = Json::object();
+    for (const OutputSensitivity& o : outputs) {
+        Json per_input = Json::object();
+        if (!o.undefined.empty()) per_input["undefined"] = o.undefined;
+        for (std::size_t i = 0; i < o.indices.size(); ++i) {
+            const SobolIndexEstimate& e = o.indices[i];
+            per_input[inputs[i]] = {{"first", e.first}, {"first_ci", interval_json(e.first_ci)},
+                                    {"total", e.total}, {"total_ci", interval_json(e.total_ci)}};
+        }
+        j[o.output] = per_input;
+    }
+    return j;
+}
+
 }  // namespace
 
 Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const Provenance& provenance) {
@@ -64,6 +84,18 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
         j["campaign"]["residual_mass"] = s.residual_mass;
     }
     if (campaign.mode == CampaignMode::importance) j["campaign"]["bias"] = campaign.bias;
+    if (campaign.mode == CampaignMode::monte_carlo) {
+        j["campaign"]["design"] = std::string(design_name(campaign.design));
+        if (campaign.replicated_design()) j["campaign"]["replicates"] = campaign.replicates;
+    }
+    const std::vector<std::string> uncertain = uncertain_draw_labels(campaign);
+    if (campaign.mode == CampaignMode::sensitivity)
+        j["campaign"]["sensitivity"] = {
+            {"base_samples", campaign.base_samples},
+            {"inputs", uncertain},
+            {"bootstrap_resamples", campaign.bootstrap_resamples},
+            {"estimators", "first order: Martinez (correlation of f(B) and f(A_B^i)); total: Jansen"},
+            {"statistics_over", "blocks A and B (2N independent runs); the A_B^i runs repeat their inputs"}};
     j["provenance"] = {{"version", provenance.version},         {"git_commit", provenance.git_commit},
                        {"compiler", provenance.compiler},       {"host", provenance.host},
                        {"started_utc", provenance.started_utc}, {"threads", provenance.threads},
@@ -164,6 +196,12 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                                   {"ci_low", p.exceedance.ci_low},
                                   {"ci_high", p.exceedance.ci_high}});
         cj["stop_distance_exceedance"] = exceedance;
+        if (campaign.mode == CampaignMode::sensitivity) {
+            cj["sensitivity"] = sensitivity_json(c.sensitivity, uncertain);
+            Json variance = Json::object();
+            for (const OutputSensitivity& o : c.sensitivity) variance[o.output] = o.variance;
+            cj["sensitivity_output_variance"] = variance;
+        }
         per_configuration[id(c.configuration)] = cj;
     }
     j["configurations"] = per_configuration;
@@ -194,6 +232,8 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
         if (r.criterion->max) cj["max"] = *r.criterion->max;
         if (r.criterion->min) cj["min"] = *r.criterion->min;
         if (!r.criterion->stratum.empty()) cj["stratum"] = r.criterion->stratum;
+        if (!r.criterion->input.empty()) cj["input"] = r.criterion->input;
+        if (!r.criterion->output.empty()) cj["output"] = r.criterion->output;
         cj["confidence"] = r.criterion->confidence;
         cj["holds"] = r.holds;
         criteria.push_back(cj);
