@@ -12,10 +12,11 @@
 #include "fault_catalogue.h"
 #include "metric.h"
 #include "scenario.h"
+#include "subset_simulation.h"
 
 namespace isbs {
 
-enum class CampaignMode { monte_carlo, stratified, importance };
+enum class CampaignMode { monte_carlo, stratified, importance, subset };
 
 enum class CriterionPer { landing, flight_hour };
 
@@ -88,6 +89,8 @@ struct Campaign {
     int max_order = 2;               ///< stratified
     double bias = 1000;              ///< importance: q = min(bias p, importance_cap)
     double importance_cap = 0.5;
+    /// subset: N, p0, max_levels and w of P(stop distance > runway, no fault); its seed is `seed`
+    SubsetSettings subset;
     double flight_hours = 2;         ///< flight hours per landing
     double major_factor = 1.5;       ///< a stop beyond this × the fault-free distance is a major failure condition
     double confidence = 0.95;

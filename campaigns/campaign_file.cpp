@@ -47,7 +47,7 @@ void check_shape(const Context& context, const toml::table& root) {
                {"name", "scenario", "configurations", "runs", "seed", "runway_length_m", "overrun_margin_m", "mode",
                 "max_order", "bias", "importance_cap", "flight_hours", "major_factor", "confidence", "target_half_width",
                 "max_wall_time_s", "allocation", "target_upper", "target_per", "target_configurations", "min_runs",
-                "max_runs"});
+                "max_runs", "samples_per_level", "level_probability", "max_levels", "proposal_half_width"});
     for (const char* table : {"set", "inputs"})
         if (const toml::node* node = root.get(table); node && !node->is_table())
             throw InputError(at(context, *node, table), "expected a table");
@@ -95,12 +95,16 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         c.name.find('\\') != std::string::npos)
         throw InputError(at(context, *t.get("name"), "campaign.name"),
                          "must be non-empty, not '.' or '..', and contain no '/' or '\\' (it names the output folder)");
+    if (const toml::node* node = t.get("mode"))
+        c.mode = choice<CampaignMode>(context, *node, "campaign.mode", "mode", "modes",
+                        {{"monte-carlo", CampaignMode::monte_carlo}, {"stratified", CampaignMode::stratified},
+                         {"importance", CampaignMode::importance}, {"subset", CampaignMode::subset}});
     if (const toml::node* node = t.get("allocation"))
         c.allocation = choice<RunAllocation>(context, *node, "campaign.allocation", "allocation", "allocations",
                               {{"equal", RunAllocation::equal}, {"target", RunAllocation::target}});
-    if (c.allocation == RunAllocation::equal)
+    if (c.allocation == RunAllocation::equal && c.mode != CampaignMode::subset)
         c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
-    else if (const toml::node* node = t.get("runs"))
+    else if (const toml::node* node = t.get("runs"); node && c.allocation == RunAllocation::target)
         throw InputError(at(context, *node, "campaign.runs"),
                          "not with allocation = \"target\": the allocation sets each stratum's runs (bound them "
                          "with min_runs and max_runs)");
@@ -136,10 +140,6 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
         c.max_wall_time_s = seconds;
     }
 
-    if (const toml::node* node = t.get("mode"))
-        c.mode = choice<CampaignMode>(context, *node, "campaign.mode", "mode", "modes",
-                        {{"monte-carlo", CampaignMode::monte_carlo}, {"stratified", CampaignMode::stratified},
-                         {"importance", CampaignMode::importance}});
     if (const toml::node* node = t.get("max_order")) {
         if (c.mode != CampaignMode::stratified)
             throw InputError(at(context, *node, "campaign.max_order"), "only for mode = \"stratified\"");
@@ -152,6 +152,51 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
     c.configurations = {Configuration::isbs};
     if (const toml::node* node = t.get("configurations"))
         c.configurations = configuration_ids(context, *node, "campaign.configurations", nullptr);
+}
+
+/// The keys of mode = "subset" (subset_simulation.h), which only it has; it takes no
+/// run count (its cost is adaptive) and no stopping rule.
+void read_subset(const Context& context, const toml::table& t, Campaign& c) {
+    const bool subset = c.mode == CampaignMode::subset;
+    const auto given = [&](const char* key) -> const toml::node* {
+        const toml::node* node = t.get(key);
+        if (node && !subset)
+            throw InputError(at(context, *node, std::string("campaign.") + key), "only for mode = \"subset\"");
+        return node;
+    };
+    const toml::node* samples = given("samples_per_level");
+    const toml::node* level = given("level_probability");
+    const toml::node* levels = given("max_levels");
+    const toml::node* width = given("proposal_half_width");
+    if (!subset) return;
+    for (const char* key : {"runs", "target_half_width", "max_wall_time_s"})
+        if (const toml::node* node = t.get(key))
+            throw InputError(at(context, *node, std::string("campaign.") + key),
+                             "not with mode = \"subset\": its cost is adaptive (samples_per_level landings a level, "
+                             "until the runway is reached or max_levels)");
+    SubsetSettings& s = c.subset;
+    s.seed = c.seed;
+    if (samples) s.samples_per_level = integer(context, *samples, "campaign.samples_per_level", 2, 100000000);
+    if (levels) s.max_levels = static_cast<int>(integer(context, *levels, "campaign.max_levels", 1, 1000));
+    if (width) {
+        s.proposal_half_width = number(context, *width, "campaign.proposal_half_width");
+        if (!(s.proposal_half_width > 0 && s.proposal_half_width <= 100))
+            throw InputError(at(context, *width, "campaign.proposal_half_width"),
+                             "a proposal half-width in standard deviations must lie in (0, 100]");
+    }
+    if (level) {
+        s.level_probability = number(context, *level, "campaign.level_probability");
+        if (!(s.level_probability > 0 && s.level_probability < 1))
+            throw InputError(at(context, *level, "campaign.level_probability"), "a probability must lie in (0, 1)");
+    }
+    if (!whole_level_sizes(s.samples_per_level, s.level_probability))
+        throw InputError(level     ? at(context, *level, "campaign.level_probability")
+                         : samples ? at(context, *samples, "campaign.samples_per_level")
+                                   : InputLocation{context.file, 1, "campaign"},
+                         "level_probability " + significant_text(s.level_probability, 6) + " with samples_per_level " +
+                             std::to_string(s.samples_per_level) +
+                             ": level_probability x samples_per_level (the chains) and 1 / level_probability (the "
+                             "states of a chain) must be whole numbers");
 }
 
 /// The keys of allocation = "target" (stratified mode only), after the mode and configurations.
@@ -353,6 +398,17 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
         throw InputError(at(context, metric, prefix + ".metric"),
                          "unknown metric '" + metric_name + "' (metrics: " + metric_names() + ")");
     criterion.metric = *parsed;
+    // Subset mode samples no runs to take the other metrics over; only it has an estimate.
+    const bool subset_metric = criterion.metric.info->kind == MetricKind::subset_estimate;
+    if (subset_metric != (c.mode == CampaignMode::subset) && criterion.metric.info->kind != MetricKind::count)
+        throw InputError(at(context, metric, prefix + ".metric"),
+                         subset_metric ? "only for mode = \"subset\""
+                                       : "not with mode = \"subset\" (it samples no runs; its metrics: "
+                                         "subset_overrun_probability, numerical_failures)");
+    if (const toml::node* node = t.get("confidence"); node && subset_metric)
+        throw InputError(at(context, *node, prefix + ".confidence"),
+                         "an estimate with a coefficient of variation has no confidence level (the criterion compares "
+                         "the estimate with a margin of its CoV)");
     const bool probability = criterion.metric.is_probability();
     if (const toml::node* node = t.get("per")) {
         criterion.per = choice<CriterionPer>(context, *node, prefix + ".per", "", "per",
@@ -366,7 +422,7 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
         throw InputError(at(context, t, prefix + ".max"), "a criterion needs max, min or both");
     if (criterion.max && criterion.min && *criterion.min > *criterion.max)
         throw InputError(at(context, *t.get("min"), prefix + ".min"), "min is above max");
-    if (probability)
+    if (criterion.metric.is_probability_valued())
         for (const char* bound : {"max", "min"})
             if (const toml::node* node = t.get(bound)) {
                 const double limit = number(context, *node, prefix + "." + bound);
@@ -420,6 +476,7 @@ std::string_view mode_name(CampaignMode mode) {
         case CampaignMode::monte_carlo: return "monte-carlo";
         case CampaignMode::stratified: return "stratified";
         case CampaignMode::importance: return "importance";
+        case CampaignMode::subset: return "subset";
     }
     return "unknown";
 }
@@ -435,13 +492,22 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
     const toml::table& campaign = *root.get("campaign")->as_table();
     read_campaign_table(context, campaign, c);
     read_allocation(context, campaign, c);
+    read_subset(context, campaign, c);
     read_scenario(context, campaign, c);
     if (const toml::node* set = root.get("set")) read_set(context, *set->as_table(), c);
     // The run ends as an overrun once past the runway and its margin.
     if (c.scenario.parameters.run.max_distance_m == 0)
         c.scenario.parameters.run.max_distance_m = c.runway_length_m + c.overrun_margin_m;
     if (const toml::node* inputs = root.get("inputs")) read_inputs(context, *inputs->as_table(), c);
+    if (c.mode == CampaignMode::subset && c.inputs.empty())
+        throw InputError(toml_location(path, campaign, "inputs"),
+                         "mode = \"subset\" needs at least one uncertain input (each is a dimension of its space)");
     if (const toml::node* faults = root.get("faults")) {
+        if (c.mode == CampaignMode::subset)
+            throw InputError(at(context, *faults, "faults"),
+                             "not with mode = \"subset\": it estimates the fault-free overrun probability "
+                             "P(stop distance > runway, no fault) and samples no faults (the failure risk: mode = "
+                             "\"stratified\")");
         std::size_t index = 0;
         for (const toml::node& fault : *faults->as_array()) {
             // Fault combinations are bit masks of 64 bits.
@@ -459,6 +525,13 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
     }
     allocate(context, campaign, c);
     return c;
+}
+
+void require_recorded_runs(const Campaign& campaign, const std::string& command) {
+    if (campaign.mode == CampaignMode::subset)
+        throw InputError({campaign.file, 0, "campaign.mode"},
+                         command + " is not for mode = \"subset\": a subset campaign records no runs (isbs run writes "
+                                   "its outputs)");
 }
 
 Campaign load_campaign(const std::string& path) { return parse_campaign(read_input_file(path), path); }

@@ -17,4 +17,8 @@ Campaign load_campaign(const std::string& path);
 /// Validates campaign TOML text; `path` names it in messages and anchors a relative scenario path.
 Campaign parse_campaign(const std::string& text, const std::string& path);
 
+/// InputError unless the campaign records runs (every mode but "subset"), as the commands
+/// that read or replay its records need (`command` names one in the message).
+void require_recorded_runs(const Campaign& campaign, const std::string& command);
+
 }  // namespace isbs

@@ -17,6 +17,8 @@ constexpr std::array kMetrics = {
     // P(overrun, no fault): the performance risk
     MetricInfo{.name = "performance_overrun_probability", .kind = MetricKind::probability,
                .scope = MetricScope::no_fault},
+    // P̂(overrun, no fault) of subset simulation, with its CoV
+    MetricInfo{.name = "subset_overrun_probability", .kind = MetricKind::subset_estimate},
     // runs whose integration failed
     MetricInfo{.name = "numerical_failures", .kind = MetricKind::count},
     // statistics of the per-run values

@@ -14,6 +14,9 @@ enum class MetricKind {
     probability,   ///< P(event) per landing over the runs of `scope`, with its interval
     count,         ///< runs whose integration failed
     distribution,  ///< a statistic of a per-run value
+    /// P̂(overrun, no fault) of subset simulation (mode = "subset"): an estimate with its
+    /// coefficient of variation, not a confidence bound
+    subset_estimate,
 };
 
 /// A probability's event.
@@ -48,6 +51,8 @@ struct Metric {
     std::string name;                          ///< as written: stop_distance_p99_m
 
     bool is_probability() const { return info->kind == MetricKind::probability; }
+    /// Its limits are probabilities, in [0, 1]: the sampled probabilities and the subset estimate.
+    bool is_probability_valued() const { return is_probability() || info->kind == MetricKind::subset_estimate; }
     /// The metrics a `stratum` may restrict: probabilities over every combination, and distributions.
     bool takes_stratum() const;
 };

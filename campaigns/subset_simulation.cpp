@@ -20,10 +20,10 @@ double standard_normal(RandomStream& stream) {
 bool whole(double x) { return std::abs(x - std::round(x)) < 1e-9 * std::max(1.0, std::abs(x)); }
 
 void check(std::size_t dimensions, const SubsetSettings& settings) {
-    const double n = static_cast<double>(settings.samples_per_level);
     const double p0 = settings.level_probability;
-    if (dimensions < 1 || settings.samples_per_level < 2 || !(p0 > 0.0 && p0 < 1.0) || !whole(p0 * n) ||
-        !whole(1.0 / p0) || p0 * n < 1.0 || settings.max_levels < 1 || !(settings.proposal_half_width > 0.0))
+    if (dimensions < 1 || settings.samples_per_level < 2 || !(p0 > 0.0 && p0 < 1.0) ||
+        !whole_level_sizes(settings.samples_per_level, p0) || settings.max_levels < 1 ||
+        !(settings.proposal_half_width > 0.0))
         throw std::invalid_argument(
             "subset simulation needs d >= 1, N >= 2, p0 in (0, 1) with p0 N and 1/p0 whole, max_levels >= 1 and a "
             "proposal half-width > 0");
@@ -100,6 +100,11 @@ LevelSamples run_chains(const LevelSamples& previous, const std::vector<std::siz
 }
 
 }  // namespace
+
+bool whole_level_sizes(long samples_per_level, double level_probability) {
+    const double chains = level_probability * static_cast<double>(samples_per_level);
+    return whole(chains) && chains >= 1.0 && whole(1.0 / level_probability);
+}
 
 SubsetRun subset_simulation(std::size_t dimensions, double failure_threshold, const BatchResponse& response,
                             const SubsetSettings& settings) {

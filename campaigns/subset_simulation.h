@@ -52,6 +52,9 @@ struct SubsetRun {
     long evaluations;          ///< responses computed (the landings spent)
 };
 
+/// Whether a level of N samples splits into p0 N ≥ 1 chains of 1/p0 states: both whole numbers.
+bool whole_level_sizes(long samples_per_level, double level_probability);
+
 /// Throws std::invalid_argument for dimensions < 1, N < 2, p0 outside (0, 1) or p0 N,
 /// 1/p0 not whole numbers, max_levels < 1, or w ≤ 0.
 SubsetRun subset_simulation(std::size_t dimensions, double failure_threshold, const BatchResponse& response,
