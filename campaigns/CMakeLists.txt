@@ -11,6 +11,7 @@ add_library(isbs_campaigns
   checkpoint.cpp
   distribution.cpp
   engine.cpp
+  landing_batch.cpp
   latin_hypercube.cpp
   metric.cpp
   outcomes.cpp
@@ -22,6 +23,7 @@ add_library(isbs_campaigns
   shard.cpp
   sobol_sequence.cpp
   strata.cpp
+  subset_campaign.cpp
   subset_simulation.cpp)
 add_library(isbs::campaigns ALIAS isbs_campaigns)
 target_include_directories(isbs_campaigns PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)

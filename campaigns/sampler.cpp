@@ -15,6 +15,17 @@ double draw(unsigned long long seed, std::uint64_t stream, long run) {
 
 }  // namespace
 
+double set_input(const CampaignInput& input, double u, RunSpec& spec) {
+    if (input.is_runway()) {
+        const std::size_t category = sample_category(input.distribution, u);
+        spec.runway = input.distribution.names[category];
+        return static_cast<double>(category);
+    }
+    const double value = isbs::sample(input.distribution, u);
+    find_parameter(input.key)->field(spec.plant) = value;
+    return value;
+}
+
 RunSampler::RunSampler(const Campaign& campaign) : campaign_(campaign) {
     for (const CampaignInput& input : campaign.inputs) input_streams_.push_back(stream_id("input:" + input.key));
     for (const CampaignFault& fault : campaign.faults) {
@@ -39,18 +50,8 @@ void RunSampler::sample(const Stratum& stratum, long run, SampledRun& out) const
 
     // Uncertain inputs: the plant only (the controller keeps the scenario's values).
     out.inputs.resize(campaign_.inputs.size());
-    for (std::size_t i = 0; i < campaign_.inputs.size(); ++i) {
-        const CampaignInput& input = campaign_.inputs[i];
-        const double u = draw(seed, input_streams_[i], run);
-        if (input.is_runway()) {
-            const std::size_t category = sample_category(input.distribution, u);
-            out.inputs[i] = static_cast<double>(category);
-            out.spec.runway = input.distribution.names[category];
-        } else {
-            out.inputs[i] = isbs::sample(input.distribution, u);
-            find_parameter(input.key)->field(out.spec.plant) = out.inputs[i];
-        }
-    }
+    for (std::size_t i = 0; i < campaign_.inputs.size(); ++i)
+        out.inputs[i] = set_input(campaign_.inputs[i], draw(seed, input_streams_[i], run), out.spec);
 
     // Faults: present by probability (or forced by the stratum); onsets and severities always drawn.
     out.faults.resize(campaign_.faults.size());

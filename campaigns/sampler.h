@@ -23,6 +23,11 @@ struct SampledRun {
     RunSpec spec;                       ///< the plant, runway and present faults (configuration unset)
 };
 
+/// Sets one input of `spec` from its uniform u in (0, 1), by its quantile function (the
+/// runway: the category of u, sample_category); returns its value as recorded in
+/// SampledRun::inputs (the runway: the category index).
+double set_input(const CampaignInput& input, double u, RunSpec& spec);
+
 class RunSampler {
 public:
     explicit RunSampler(const Campaign& campaign);

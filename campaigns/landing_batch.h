@@ -1,0 +1,22 @@
+#pragma once
+// A batch of runs on OpenMP threads, each thread integrating its landings in SIMD lanes
+// (batch_landing.h): threads take the next run not yet taken, and each outcome goes to
+// its run's index, so the outcomes are the same bits at every thread count and lane width.
+
+#include <span>
+
+#include "run.h"
+
+namespace isbs {
+
+struct LandingBatchOptions {
+    int threads = 1;
+    int lane_width = 0;  ///< 0: the widest this CPU runs
+};
+
+/// outcomes[i] = simulate_run(runs[i]) (each in its own configuration); `outcomes` has
+/// runs.size() elements. An exception of any thread is rethrown once all have stopped.
+void run_landing_batch(std::span<const RunSpec> runs, const ControllerDesign& design, const IntegratorSettings& settings,
+                       const LandingBatchOptions& options, std::span<RunOutcome> outcomes);
+
+}  // namespace isbs

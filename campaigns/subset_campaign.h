@@ -1,0 +1,40 @@
+#pragma once
+// mode = "subset" (STATISTICS.md "Subset simulation"): P(stop distance > runway, no
+// fault) by subset simulation (subset_simulation.h), one run per configuration. Each
+// campaign input is one standard normal coordinate z_j, taken to its own distribution
+// through u_j = Φ(z_j) = ½ erfc(−z_j / √2) and its quantile function (set_input; the
+// runway: its category), so the chains move in the inputs' own probability measure.
+// The landing is the fault-free landing of that plant and runway in the configuration;
+// its response is the stop distance when it stopped, +∞ otherwise (not stopped, ended
+// past the runway and its margin, numerical failure: all count as exceeding). The
+// failure threshold is y* = runway_length_m. Batches run on landing_batch.h, and
+// SubsetSettings::seed is the campaign seed: the outcome is a pure function of it.
+
+#include <span>
+#include <vector>
+
+#include "campaign.h"
+#include "landing_batch.h"
+#include "subset_simulation.h"
+
+namespace isbs {
+
+struct SubsetOutcome {
+    Configuration configuration = Configuration::isbs;
+    SubsetRun run{};
+    long numerical_failures = 0;  ///< landings whose integration failed (counted as exceeding)
+};
+
+/// u = Φ(z), kept strictly inside (0, 1) so that every quantile function is finite.
+double normal_to_uniform(double z);
+
+/// The run of the standard normal point `z` (one coordinate per campaign input) in `configuration`.
+void subset_run_spec(const Campaign& campaign, std::span<const double> z, Configuration configuration, RunSpec& spec);
+
+/// The response of a landing: its stop distance when it stopped, else +∞.
+double subset_response(const LandingResult& landing);
+
+/// One subset simulation per campaign configuration, in the campaign's order.
+std::vector<SubsetOutcome> run_subset_campaign(const Campaign& campaign, const LandingBatchOptions& options);
+
+}  // namespace isbs
