@@ -19,6 +19,8 @@ add_library(isbs_reports
   sobol_indices.cpp
   stopping_rule.cpp
   subset_estimate.cpp
+  subset_report.cpp
+  subset_statistics.cpp
   svg_axes.cpp
   svg_geometry.cpp
   svg_plot.cpp

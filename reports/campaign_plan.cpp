@@ -1,5 +1,6 @@
 #include "campaign_plan.h"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -64,6 +65,32 @@ std::string plan_line(const Campaign& campaign, const CampaignPlan& plan) {
                  << std::setprecision(3) << p.zero_event_upper_per_flight_hour;
         }
     }
+    return line.str();
+}
+
+namespace {
+
+/// N (1 − p0): the states of a level's chains after their seeds.
+long further_level_landings(const SubsetSettings& s) {
+    return std::lround(static_cast<double>(s.samples_per_level) * (1.0 - s.level_probability));
+}
+
+}  // namespace
+
+long subset_max_landings(const Campaign& campaign) {
+    const SubsetSettings& s = campaign.subset;
+    return s.samples_per_level + static_cast<long>(s.max_levels - 1) * further_level_landings(s);
+}
+
+std::string subset_plan_line(const Campaign& campaign) {
+    const SubsetSettings& s = campaign.subset;
+    std::ostringstream line;
+    line << "plan: subset simulation in " << campaign.configurations.size()
+         << (campaign.configurations.size() == 1 ? " configuration" : " configurations") << ", adaptive cost: "
+         << s.samples_per_level << " landings at level 0, at most "
+         << further_level_landings(s)
+         << " at each further level (about log P / log " << s.level_probability << " levels, not known in advance), "
+         << "at most " << subset_max_landings(campaign) << " per configuration (" << s.max_levels << " levels)";
     return line.str();
 }
 

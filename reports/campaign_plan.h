@@ -44,4 +44,11 @@ CampaignPlan plan_campaign(const Campaign& campaign);
 /// One line: strata, landings per configuration and in all, the zero-event bound.
 std::string plan_line(const Campaign& campaign, const CampaignPlan& plan);
 
+/// Subset mode's cost, adaptive: N landings at level 0, at most N (1 − p0) at each further
+/// level (the chains' seeds are not landed again), up to max_levels levels per configuration;
+/// how many levels is not known in advance (about log P / log p0).
+long subset_max_landings(const Campaign& campaign);
+/// One line for a subset campaign: the per-level cost and the most it can spend.
+std::string subset_plan_line(const Campaign& campaign);
+
 }  // namespace isbs

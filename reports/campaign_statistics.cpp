@@ -106,7 +106,7 @@ const DistributionSummary& metric_distribution(const ConfigurationStatistics& st
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
                          const ConfigurationStatistics& stats,
                          const Criterion& criterion) {
-    CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true, ""};
+    CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true, "", std::nullopt};
     const Metric& m = criterion.metric;
     const bool no_fault = criterion.stratum == "no-fault";
     const double per = criterion.per == CriterionPer::flight_hour ? 1.0 / campaign.flight_hours : 1.0;

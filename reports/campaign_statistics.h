@@ -18,6 +18,7 @@
 #include "intervals.h"
 #include "risk.h"
 #include "strata.h"
+#include "subset_estimate.h"
 
 namespace isbs {
 
@@ -92,6 +93,9 @@ struct ConfigurationStatistics {
     std::vector<ExceedancePoint> exceedance;    ///< P(stop distance > d)
     std::vector<HazardClass> hazards;
     std::vector<SingleFailureCheck> single_failures;
+    /// mode = "subset": P̂(overrun, no fault) with its CoV (then `runs` counts its landings
+    /// and `numerical_failures` theirs; the sampled statistics above are empty)
+    std::optional<SubsetEstimate> subset;
 };
 
 struct PairedComparison {
@@ -108,6 +112,9 @@ struct CriterionResult {
     std::optional<double> bound;  ///< the interval bound compared with the limit (probabilities)
     bool holds;
     std::string undefined;    ///< why the value is undefined (then it fails), e.g. "no runs in stratum no-fault"
+    /// A subset estimate's CoV δ: `value` is then P̂ and `bound` the P̂ (1 ± 2δ) compared
+    /// (subset_statistics.h), an estimate's margin and not a confidence bound.
+    std::optional<double> cov;
 };
 
 struct CampaignStatistics {

@@ -12,6 +12,8 @@
 #include "engine.h"
 #include "junit_xml.h"
 #include "runs_csv.h"
+#include "subset_report.h"
+#include "subset_statistics.h"
 #include "svg_plot.h"
 #include "tyre.h"
 #include "text.h"
@@ -90,6 +92,9 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
             << r.criterion->metric.name << "</code>" << (r.criterion->stratum.empty() ? "" : " (" + r.criterion->stratum + ")")
             << "</td><td class=n>" << (r.undefined.empty() ? num(r.value) : xml_escape(r.undefined))
             << "</td><td class=n>" << (r.bound ? num(*r.bound) : "–")
+            << (r.cov ? " <span class=dim>(estimate × (1 ± " + num(kSubsetCovMargin) + " CoV), CoV " + num(*r.cov) +
+                            ": a margin, not a confidence bound)</span>"
+                      : "")
             << "</td><td>" << limit << "</td><td>" << (r.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>")
             << "</td></tr>\n";
     }
@@ -98,6 +103,10 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
 
 /// The runs per configuration: equal per stratum, or allocated to a target.
 std::string runs_text(const Campaign& c) {
+    if (c.mode == CampaignMode::subset)
+        return "adaptive: " + std::to_string(c.subset.samples_per_level) + " landings a level (" +
+               num(c.subset.level_probability * 100) + " % of them seed the next level's chains), until the runway "
+               "length is reached or " + std::to_string(c.subset.max_levels) + " levels, per configuration";
     if (c.allocation == RunAllocation::equal)
         return std::to_string(c.runs) + (c.mode == CampaignMode::stratified ? " per stratum" : "") + " per configuration";
     long total = 0;
@@ -423,17 +432,22 @@ void write_provenance(std::ostream& out, const Provenance& p) {
         << (p.stopped_early ? "<tr><th>stopping rule</th><td>ended the campaign early</td></tr>" : "") << "</table>\n";
 }
 
+/// The page up to its first heading (the sections' list follows).
+void write_head(std::ostream& out, const Campaign& campaign) {
+    out << "<!DOCTYPE html>\n<html lang=en>\n<head>\n<meta charset=utf-8>\n"
+           "<meta name=viewport content=\"width=device-width, initial-scale=1\">\n<title>isbs campaign "
+        << xml_escape(campaign.name) << "</title>\n";
+    write_style(out);
+    out << "</head>\n<body>\n<h1>isbs campaign report: " << xml_escape(campaign.name) << "</h1>\n";
+}
+
 }  // namespace
 
 void write_html_report(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint,
                        const CampaignStatistics& statistics, const Provenance& provenance, int worst_runs) {
     const std::vector<Rows> rows = read_rows(campaign, checkpoint, statistics.runs_done);
-    out << "<!DOCTYPE html>\n<html lang=en>\n<head>\n<meta charset=utf-8>\n"
-           "<meta name=viewport content=\"width=device-width, initial-scale=1\">\n<title>isbs campaign "
-        << xml_escape(campaign.name) << "</title>\n";
-    write_style(out);
-    out << "</head>\n<body>\n<h1>isbs campaign report: " << xml_escape(campaign.name) << "</h1>\n"
-        << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
+    write_head(out, campaign);
+    out << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
            "<a href=\"#statistics\">statistics</a> · <a href=\"#plots\">plots</a> · <a href=\"#worst\">worst runs</a> · "
            "<a href=\"#provenance\">provenance</a></p>\n";
     write_verdict(out, statistics);
@@ -443,6 +457,24 @@ void write_html_report(std::ostream& out, const Campaign& campaign, const Checkp
     write_worst_runs(out, campaign, rows, worst_runs);
     write_provenance(out, provenance);
     out << "</body>\n</html>\n";
+}
+
+void write_subset_report_files(const std::string& dir, const Campaign& campaign, const CampaignStatistics& statistics,
+                               const Provenance& provenance) {
+    AtomicFile junit(dir + "/junit.xml");
+    write_junit_xml(junit.stream(), campaign, statistics);
+    junit.commit();
+    AtomicFile report(dir + "/report.html");
+    std::ostream& out = report.stream();
+    write_head(out, campaign);
+    out << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
+           "<a href=\"#subset\">subset simulation</a> · <a href=\"#provenance\">provenance</a></p>\n";
+    write_verdict(out, statistics);
+    write_campaign(out, campaign);
+    write_subset_section(out, campaign, statistics);
+    write_provenance(out, provenance);
+    out << "</body>\n</html>\n";
+    report.commit();
 }
 
 void write_report_files(const std::string& dir, const Campaign& campaign, const Checkpoint& checkpoint,

@@ -17,6 +17,11 @@ namespace isbs {
 void write_html_report(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint,
                        const CampaignStatistics& statistics, const Provenance& provenance, int worst_runs = 5);
 
+/// A subset campaign's (mode = "subset": no runs recorded) DIR/report.html and DIR/junit.xml,
+/// each whole or not at all.
+void write_subset_report_files(const std::string& dir, const Campaign& campaign, const CampaignStatistics& statistics,
+                               const Provenance& provenance);
+
 /// Writes DIR/report.html, DIR/junit.xml, DIR/cutsets.csv and DIR/fault_trees.xml, each
 /// whole or not at all.
 void write_report_files(const std::string& dir, const Campaign& campaign, const Checkpoint& checkpoint,

@@ -4,6 +4,8 @@
 #include <utility>
 
 #include "configurations.h"
+#include "text.h"
+#include "subset_statistics.h"
 
 namespace isbs {
 namespace {
@@ -39,6 +41,23 @@ Json probability_json(const ProbabilityEstimate& e) {
 
 std::string id(Configuration c) { return std::string(configuration_info(c).id); }
 
+/// configurations.<c>.subset: the estimate, its CoV, the levels and what it cost.
+Json subset_json(const SubsetEstimate& e, long numerical_failures) {
+    return {{"probability", e.probability},
+            {"cov", e.cov},
+            {"levels", e.level_probabilities.size()},
+            {"thresholds_m", e.thresholds},
+            {"landings", e.evaluations},
+            {"level_probabilities", e.level_probabilities},
+            {"level_covs", e.level_covs},
+            {"finished", e.finished},
+            {"numerical_failures", numerical_failures},
+            {"plain_sampling_landings_for_same_cov", plain_sampling_landings(e.probability, e.cov)},
+            {"meaning", "P(stop distance > runway, no fault): an estimate with an estimated coefficient of variation "
+                        "(neglecting the correlation between levels: a lower bound on the true CoV), not a confidence "
+                        "bound"}};
+}
+
 }  // namespace
 
 Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const Provenance& provenance) {
@@ -64,6 +83,11 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
         j["campaign"]["residual_mass"] = s.residual_mass;
     }
     if (campaign.mode == CampaignMode::importance) j["campaign"]["bias"] = campaign.bias;
+    if (campaign.mode == CampaignMode::subset)
+        j["campaign"]["subset"] = {{"samples_per_level", campaign.subset.samples_per_level},
+                                   {"level_probability", campaign.subset.level_probability},
+                                   {"max_levels", campaign.subset.max_levels},
+                                   {"proposal_half_width", campaign.subset.proposal_half_width}};
     j["provenance"] = {{"version", provenance.version},         {"git_commit", provenance.git_commit},
                        {"compiler", provenance.compiler},       {"host", provenance.host},
                        {"started_utc", provenance.started_utc}, {"threads", provenance.threads},
@@ -73,6 +97,12 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
     for (const ConfigurationStatistics& c : s.configurations) {
         Json cj;
         cj["runs"] = c.runs;
+        if (c.subset) {
+            cj["numerical_failures"] = c.numerical_failures;
+            cj["subset"] = subset_json(*c.subset, c.numerical_failures);
+            per_configuration[id(c.configuration)] = cj;
+            continue;
+        }
         cj["stopped"] = c.stopped;
         cj["not_stopped"] = c.not_stopped;
         cj["overrun_terminated"] = c.overrun_terminated;
@@ -191,10 +221,15 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                 {"value", r.value}};
         if (!r.undefined.empty()) cj["undefined"] = r.undefined;
         if (r.bound) cj["bound"] = *r.bound;
+        if (r.cov) {
+            cj["cov"] = *r.cov;
+            cj["bound_meaning"] = "the estimate with a margin of " + shortest_text(kSubsetCovMargin) +
+                                  " estimated CoVs, not a confidence bound";
+        }
         if (r.criterion->max) cj["max"] = *r.criterion->max;
         if (r.criterion->min) cj["min"] = *r.criterion->min;
         if (!r.criterion->stratum.empty()) cj["stratum"] = r.criterion->stratum;
-        cj["confidence"] = r.criterion->confidence;
+        if (!r.cov) cj["confidence"] = r.criterion->confidence;
         cj["holds"] = r.holds;
         criteria.push_back(cj);
     }
