@@ -9,15 +9,27 @@
 namespace isbs::cli {
 namespace {
 
+void print_configurations(const CampaignStatistics& s) {
+    for (const auto& c : s.configurations) {
+        std::cout << configuration_info(c.configuration).id << ": ";
+        if (c.subset)
+            std::cout << c.runs << " landings, " << c.subset->level_probabilities.size()
+                      << " levels, P(overrun, no fault) estimate " << c.subset->probability << " (CoV "
+                      << c.subset->cov << (c.subset->finished ? "" : ", unfinished at max_levels") << "), ";
+        else
+            std::cout << c.runs << " runs, P(overrun) " << c.overrun.probability << " [" << c.overrun.ci_low << ", "
+                      << c.overrun.ci_high << "], stop p99 " << c.stop_distance_m.p99 << " m, ";
+        std::cout << c.numerical_failures << " numerical failures\n";
+    }
+}
+
 void print_summary(const Campaign& campaign, const CampaignStatistics& s, const std::string& out) {
-    for (const auto& c : s.configurations)
-        std::cout << configuration_info(c.configuration).id << ": " << c.runs << " runs, P(overrun) "
-                  << c.overrun.probability << " [" << c.overrun.ci_low << ", " << c.overrun.ci_high << "], stop p99 "
-                  << c.stop_distance_m.p99 << " m, " << c.numerical_failures << " numerical failures\n";
+    print_configurations(s);
     for (const auto& r : s.criteria)
         std::cout << (r.holds ? "PASS " : "FAIL ") << r.criterion->name << " ["
                   << configuration_info(r.configuration).id << "]: " << r.criterion->metric.name << " = "
                   << (r.undefined.empty() ? shortest_text(r.value) : r.undefined)
+                  << (r.cov ? " (estimate, CoV " + shortest_text(*r.cov) + ")" : "")
                   << (r.bound ? " (bound " + shortest_text(*r.bound) + ")" : "")
                   << (r.criterion->max ? " <= " + shortest_text(*r.criterion->max) : "")
                   << (r.criterion->min ? " >= " + shortest_text(*r.criterion->min) : "") << '\n';
@@ -30,6 +42,13 @@ void print_summary(const Campaign& campaign, const CampaignStatistics& s, const 
 int write_campaign_outputs(const std::string& out, const Campaign& campaign, const Checkpoint& records, long runs_done,
                            const Provenance& provenance) {
     const CampaignStatistics statistics = write_campaign_files(out, campaign, records, runs_done, provenance);
+    print_summary(campaign, statistics, out);
+    return statistics.all_criteria_hold ? 0 : 1;
+}
+
+int write_subset_campaign_outputs(const std::string& out, const Campaign& campaign,
+                                  const std::vector<SubsetOutcome>& outcomes, const Provenance& provenance) {
+    const CampaignStatistics statistics = write_subset_campaign_files(out, campaign, outcomes, provenance);
     print_summary(campaign, statistics, out);
     return statistics.all_criteria_hold ? 0 : 1;
 }

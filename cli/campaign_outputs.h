@@ -7,11 +7,16 @@
 
 #include "campaign.h"
 #include "checkpoint.h"
+#include "subset_campaign.h"
 #include "summary_json.h"
 
 namespace isbs::cli {
 
 int write_campaign_outputs(const std::string& out, const Campaign& campaign, const Checkpoint& records, long runs_done,
                            const Provenance& provenance);
+
+/// The same for a subset campaign (mode = "subset") from its outcomes.
+int write_subset_campaign_outputs(const std::string& out, const Campaign& campaign,
+                                  const std::vector<SubsetOutcome>& outcomes, const Provenance& provenance);
 
 }  // namespace isbs::cli

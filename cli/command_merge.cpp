@@ -36,6 +36,7 @@ int run_merge(const MergeOptions& options) {
     for (const std::string& dir : options.shards) shards.emplace_back(dir, read_manifest(dir + "/shard.json"));
     const Campaign campaign = load_campaign(options.campaign.empty() ? shards.front().second.campaign_file
                                                                      : options.campaign);
+    require_recorded_runs(campaign, "isbs merge");
     check_shard_cover(campaign, shards);
 
     const RecordChecker checker(campaign);

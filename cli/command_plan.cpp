@@ -107,8 +107,29 @@ std::string duration_text(double seconds) {
 
 constexpr int kCoreCounts[] = {1, 2, 8, 64, 512};
 
+/// A subset campaign's plan: its cost is adaptive, so only the cost of a level and the
+/// most it can spend (no timing sample).
+int plan_subset(const Campaign& campaign, bool json) {
+    if (!json) {
+        std::cout << "campaign " << campaign.name << " (subset)\n" << subset_plan_line(campaign) << "\n";
+        return 0;
+    }
+    const SubsetSettings& s = campaign.subset;
+    nlohmann::ordered_json j{{"campaign", campaign.name},
+                             {"file", campaign.file},
+                             {"mode", mode_name(campaign.mode)},
+                             {"samples_per_level", s.samples_per_level},
+                             {"level_probability", s.level_probability},
+                             {"max_levels", s.max_levels},
+                             {"max_landings_per_configuration", subset_max_landings(campaign)},
+                             {"levels", "adaptive: about log P / log level_probability, not known in advance"}};
+    std::cout << j.dump(2) << '\n';
+    return 0;
+}
+
 int run_plan(const PlanOptions& options) {
     const Campaign campaign = load_campaign(options.file);
+    if (campaign.mode == CampaignMode::subset) return plan_subset(campaign, options.json);
     const CampaignPlan plan = plan_campaign(campaign);
     const int threads =
         options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -29,6 +29,7 @@ struct ReplayOptions {
 
 int run_replay(const ReplayOptions& options) {
     const Campaign campaign = load_campaign(options.file);
+    require_recorded_runs(campaign, "isbs replay");
     int configuration = 0;
     if (!options.configuration.empty()) {
         const Configuration kind = require_configuration(options.configuration, "--config");

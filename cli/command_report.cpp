@@ -35,6 +35,7 @@ int run_report(const ReportOptions& options) {
     }
     const std::string file = options.campaign.empty() ? summary["campaign"]["file"].get<std::string>() : options.campaign;
     const Campaign campaign = load_campaign(file);
+    require_recorded_runs(campaign, "isbs report");
     const long runs_done = summary["campaign"]["runs_done"].get<long>();
 
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
@@ -28,6 +29,7 @@
 #include "record_layout.h"
 #include "shard.h"
 #include "stopping_rule.h"
+#include "subset_campaign.h"
 #include "version.h"
 #ifdef ISBS_WITH_MPI
 #include "mpi_engine.h"
@@ -50,8 +52,37 @@ struct RunOptions {
     bool resume = false;
 };
 
+/// A subset campaign (mode = "subset"): one subset simulation per configuration, seconds
+/// to minutes, so no checkpoint, shards or MPI ranks; its outputs are written at the end.
+int thread_count(const RunOptions& options) {
+    return options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+int run_subset(const Campaign& campaign, const RunOptions& options, int threads) {
+    const char* refused = options.sharded ? "--shard" : options.resume ? "--resume" : nullptr;
+#ifdef ISBS_WITH_MPI
+    if (!refused && mpi_size() > 1) refused = "mpirun";
+#endif
+    if (refused)
+        throw InputError({campaign.file, 0, refused},
+                         "not for mode = \"subset\": a subset simulation runs in one process from its start (no "
+                         "checkpoint, shards or ranks)");
+    const std::string out = !options.out.empty() ? options.out : "out/" + campaign.name;
+    prepare_output_folder(out);
+    std::cerr << subset_plan_line(campaign) << "\n";
+    const std::string started_utc = utc_now();
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<SubsetOutcome> outcomes =
+        run_subset_campaign(campaign, {.threads = threads, .lane_width = options.lanes});
+    const double wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Provenance provenance =
+        make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, threads, started_utc, wall_time_s, false);
+    return write_subset_campaign_outputs(out, campaign, outcomes, provenance);
+}
+
 int run_run(const RunOptions& options) {
     const Campaign campaign = load_campaign(options.file);
+    if (campaign.mode == CampaignMode::subset) return run_subset(campaign, options, thread_count(options));
     std::optional<ShardManifest> shard;
     if (options.sharded) {
         shard = shard_manifest(campaign, parse_shard(options.shard));
@@ -63,7 +94,7 @@ int run_run(const RunOptions& options) {
                             : shard ? "out/" + campaign.name + "/shard-" + std::to_string(shard->shard.index) + "-of-" +
                                           std::to_string(shard->shard.count)
                                     : "out/" + campaign.name;
-    const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = thread_count(options);
 #ifdef ISBS_WITH_MPI
     const bool distributed = mpi_size() > 1;
     if (distributed && (shard || campaign.target_half_width || campaign.max_wall_time_s))

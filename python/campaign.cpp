@@ -62,6 +62,7 @@ py::object run_campaign_file(const std::string& path, const std::optional<std::s
     {
         const py::gil_scoped_release release;
         const Campaign campaign = load_campaign(path);
+        require_recorded_runs(campaign, "isbs.run_campaign");
         folder = out.value_or("out/" + campaign.name);
         finished = run_into(campaign, folder, thread_total, resume, interrupt.flag());
     }
