@@ -12,13 +12,15 @@
 #include "fault_catalogue.h"
 #include "metric.h"
 #include "scenario.h"
+#include "subset_simulation.h"
 
 namespace isbs {
 
 /// How runs are drawn and estimated (campaigns/README.md "Modes"): plain Monte Carlo
 /// (with a random, Latin-hypercube or Sobol' design), fault strata, importance sampling
-/// of faults, or a pick-freeze design for Sobol' sensitivity indices.
-enum class CampaignMode { monte_carlo, stratified, importance, sensitivity };
+/// of faults, a pick-freeze design for Sobol' sensitivity indices, or subset
+/// simulation of the fault-free overrun.
+enum class CampaignMode { monte_carlo, stratified, importance, sensitivity, subset };
 
 /// Where a monte-carlo campaign's uniforms come from (sample_design.h): independent
 /// streams, or R independent randomisations of a Latin hypercube or a scrambled Sobol'
@@ -102,6 +104,8 @@ struct Campaign {
     int max_order = 2;               ///< stratified
     double bias = 1000;              ///< importance: q = min(bias p, importance_cap)
     double importance_cap = 0.5;
+    /// subset: N, p0, max_levels and w of P(stop distance > runway, no fault); its seed is `seed`
+    SubsetSettings subset;
     double flight_hours = 2;         ///< flight hours per landing
     double major_factor = 1.5;       ///< a stop beyond this × the fault-free distance is a major failure condition
     double confidence = 0.95;

@@ -16,6 +16,9 @@ enum class MetricKind {
     count,         ///< runs whose integration failed
     distribution,  ///< a statistic of a per-run value
     sobol_index,   ///< a Sobol' index of one input on one output (sensitivity mode), with its interval
+    /// P̂(overrun, no fault) of subset simulation (mode = "subset"): an estimate with its
+    /// coefficient of variation, not a confidence bound
+    subset_estimate,
 };
 
 /// A Sobol' index's order.
@@ -55,6 +58,8 @@ struct Metric {
 
     bool is_probability() const { return info->kind == MetricKind::probability; }
     bool is_sobol_index() const { return info->kind == MetricKind::sobol_index; }
+    /// Its limits are probabilities, in [0, 1]: the sampled probabilities and the subset estimate.
+    bool is_probability_valued() const { return is_probability() || info->kind == MetricKind::subset_estimate; }
     /// The metrics a `stratum` may restrict: probabilities over every combination, and distributions.
     bool takes_stratum() const;
 };

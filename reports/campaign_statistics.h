@@ -19,6 +19,7 @@
 #include "risk.h"
 #include "sensitivity_analysis.h"
 #include "strata.h"
+#include "subset_estimate.h"
 
 namespace isbs {
 
@@ -96,6 +97,9 @@ struct ConfigurationStatistics {
     /// Sensitivity mode: the Sobol' indices of each output. The statistics above are then
     /// of the blocks A and B only (2N independent runs; the A_B rows repeat their inputs).
     std::vector<OutputSensitivity> sensitivity;
+    /// mode = "subset": P̂(overrun, no fault) with its CoV (then `runs` counts its landings
+    /// and `numerical_failures` theirs; the sampled statistics above are empty)
+    std::optional<SubsetEstimate> subset;
 };
 
 struct PairedComparison {
@@ -112,6 +116,9 @@ struct CriterionResult {
     std::optional<double> bound;  ///< the interval bound compared with the limit (probabilities)
     bool holds;
     std::string undefined;    ///< why the value is undefined (then it fails), e.g. "no runs in stratum no-fault"
+    /// A subset estimate's CoV δ: `value` is then P̂ and `bound` the P̂ (1 ± 2δ) compared
+    /// (subset_statistics.h), an estimate's margin and not a confidence bound.
+    std::optional<double> cov;
 };
 
 struct CampaignStatistics {

@@ -15,6 +15,7 @@ add_executable(isbs_tests
   test_cli_errors.cpp
   test_cli_commands.cpp
   test_controller.cpp
+  test_design_campaigns.cpp
   test_designs.cpp
   test_distributions.cpp
   test_elementary.cpp
@@ -38,6 +39,7 @@ add_executable(isbs_tests
   test_shards.cpp
   test_sobol_indices.cpp
   test_stop_distance_bound.cpp
+  test_subset_campaign.cpp
   test_subset_simulation.cpp
   test_sizing.cpp
   test_svg_plot.cpp)
