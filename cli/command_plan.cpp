@@ -26,7 +26,11 @@
 namespace isbs::cli {
 namespace {
 
-constexpr long kSampleRuns = 3;  ///< runs of every stratum in the timing sample
+/// The timing sample: at least this many runs of every stratum, and at least
+/// kSampleLandings landings per configuration (a handful of landings measures thread
+/// start-up and half-empty SIMD lanes, not the cost of a landing).
+constexpr long kSampleRuns = 3;
+constexpr long kSampleLandings = 64;
 
 struct PlanOptions {
     std::string file;
@@ -41,13 +45,17 @@ struct WallTimeEstimate {
     double sample_seconds = 0;
 };
 
-/// Runs kSampleRuns of every stratum (the campaign's own runs 0, 1, 2: the same
-/// landings) and scales its wall time by the steps the whole campaign will integrate.
+/// Runs the campaign's own first runs of every stratum (the same landings; drawn at
+/// random under an lhs or sobol design, whose points need the whole design) and
+/// scales the sample's wall time by the steps the whole campaign will integrate.
 WallTimeEstimate estimate_wall_time(const Campaign& campaign, int threads) {
     Campaign sample = campaign;
     sample.allocation = RunAllocation::equal;
     sample.target.reset();
-    sample.runs = std::min(kSampleRuns, campaign.runs);
+    sample.design = SampleDesign::random;
+    sample.replicates = 1;
+    const auto strata_count = static_cast<long>(campaign_strata(campaign).size());
+    sample.runs = std::min(std::max(kSampleRuns, (kSampleLandings + strata_count - 1) / strata_count), campaign.runs);
     apply_allocation(sample);
     const RecordLayout layout(sample);
     const auto path = std::filesystem::temp_directory_path() /

@@ -103,9 +103,9 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
         j["campaign"]["residual_mass"] = s.residual_mass;
     }
     if (campaign.mode == CampaignMode::importance) j["campaign"]["bias"] = campaign.bias;
-    if (campaign.mode == CampaignMode::monte_carlo) {
+    if (campaign.replicated_design()) {  // absent: the random design
         j["campaign"]["design"] = std::string(design_name(campaign.design));
-        if (campaign.replicated_design()) j["campaign"]["replicates"] = campaign.replicates;
+        j["campaign"]["replicates"] = campaign.replicates;
     }
     const std::vector<std::string> uncertain = uncertain_draw_labels(campaign);
     if (campaign.mode == CampaignMode::sensitivity)
