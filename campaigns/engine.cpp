@@ -5,12 +5,11 @@
 #include <algorithm>
 #include <bit>
 #include <chrono>
-#include <exception>
 #include <functional>
 #include <limits>
-#include <mutex>
 
 #include "batch_landing.h"
+#include "landing_batch.h"
 #include "outcomes.h"
 #include "record_layout.h"
 #include "record_reader.h"
@@ -392,8 +391,6 @@ EngineResult run_campaign(const Campaign& campaign, RecordStore& store, const En
         }
 
     EngineResult result;
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
     result.runs_done = begin;
     const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
     for (long first = begin; first < end; first += block) {
@@ -407,19 +404,14 @@ EngineResult run_campaign(const Campaign& campaign, RecordStore& store, const En
             work.already_done = [&](int stratum, long run, RunRecord& record, std::span<double> buffer) {
                 return finished(stratum, run, record, buffer, nullptr);
             };
-#pragma omp parallel num_threads(options.threads)
-        {
-            try {
+        run_on_threads(
+            options.threads,
+            [&] {
                 WorkerQueue queue(work, width);
                 run_landings(width, context.design, context.settings, queue);
                 work.landings += queue.landings();
-            } catch (...) {
-                const std::lock_guard lock(failure_mutex);
-                if (!failure) failure = std::current_exception();
-                work.next = std::numeric_limits<long>::max() / 2;  // the other threads take no new item
-            }
-        }
-        if (failure) std::rethrow_exception(failure);
+            },
+            [&] { work.next = std::numeric_limits<long>::max() / 2; });  // the other threads take no new item
         result.landings += work.landings;
         items_done += fill_reused_records(context, store, begin, first, last, options.threads);
         if (options.progress) options.progress({items_done.load(), items_total, overruns.load(), elapsed()});

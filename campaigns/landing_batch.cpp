@@ -52,24 +52,35 @@ private:
 
 }  // namespace
 
+void run_on_threads(int threads, const std::function<void()>& body, const std::function<void()>& stop_others) {
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+#pragma omp parallel num_threads(threads)
+    {
+        try {
+            body();
+        } catch (...) {
+            const std::lock_guard lock(failure_mutex);
+            if (!failure) {
+                failure = std::current_exception();
+                stop_others();
+            }
+        }
+    }
+    if (failure) std::rethrow_exception(failure);
+}
+
 void run_landing_batch(std::span<const RunSpec> runs, const ControllerDesign& design, const IntegratorSettings& settings,
                        const LandingBatchOptions& options, std::span<RunOutcome> outcomes) {
     BatchJob job{runs, outcomes, design.nominal.controller.period_s};
     const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-#pragma omp parallel num_threads(options.threads)
-    {
-        try {
+    run_on_threads(
+        options.threads,
+        [&] {
             BatchQueue queue(job, width);
             run_landings(width, design, settings, queue);
-        } catch (...) {
-            const std::lock_guard lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
-            job.next = std::numeric_limits<long>::max() / 2;  // the other threads take no new run
-        }
-    }
-    if (failure) std::rethrow_exception(failure);
+        },
+        [&] { job.next = std::numeric_limits<long>::max() / 2; });  // the other threads take no new run
 }
 
 }  // namespace isbs

@@ -3,6 +3,7 @@
 // (batch_landing.h): threads take the next run not yet taken, and each outcome goes to
 // its run's index, so the outcomes are the same bits at every thread count and lane width.
 
+#include <functional>
 #include <span>
 
 #include "run.h"
@@ -13,6 +14,11 @@ struct LandingBatchOptions {
     int threads = 1;
     int lane_width = 0;  ///< 0: the widest this CPU runs
 };
+
+/// Runs `body` on `threads` OpenMP threads (each its own queue of landings). When one
+/// throws, `stop_others` is called once, under a lock, to make the others take no new
+/// work, and the first exception is rethrown once every thread has stopped.
+void run_on_threads(int threads, const std::function<void()>& body, const std::function<void()>& stop_others);
 
 /// outcomes[i] = simulate_run(runs[i]) (each in its own configuration); `outcomes` has
 /// runs.size() elements. An exception of any thread is rethrown once all have stopped.

@@ -1,12 +1,11 @@
 #include "many_landings.h"
 
 #include <algorithm>
-#include <exception>
 #include <limits>
-#include <mutex>
 
 #include "batch_landing.h"
 #include "input_error.h"
+#include "landing_batch.h"
 
 namespace isbs::python {
 namespace {
@@ -118,20 +117,13 @@ void simulate_rows(const RunSpec& spec, const ControllerDesign& design, const In
                    const std::atomic<bool>* interrupt) {
     RowsJob job{spec, rows, outputs, out, design.nominal.controller.period_s, interrupt, needs_injector(spec, outputs)};
     const int width = widest_lane_width();
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-#pragma omp parallel num_threads(threads)
-    {
-        try {
+    run_on_threads(
+        threads,
+        [&] {
             RowQueue queue(job, width);
             run_landings(width, design, settings, queue);
-        } catch (...) {
-            const std::lock_guard lock(failure_mutex);
-            if (!failure) failure = std::current_exception();
-            job.next_row = std::numeric_limits<long>::max() / 2;  // the other threads take no new row
-        }
-    }
-    if (failure) std::rethrow_exception(failure);
+        },
+        [&] { job.next_row = std::numeric_limits<long>::max() / 2; });  // the other threads take no new row
 }
 
 }  // namespace isbs::python

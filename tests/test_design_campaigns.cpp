@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "campaign_file.h"
 #include "campaign_rows.h"
 #include "campaign_test_support.h"
 #include "cli_runner.h"
+#include "intervals.h"
 #include "random_stream.h"
 #include "sample_design.h"
 #include "sampler.h"
@@ -56,6 +58,27 @@ std::string without_provenance(const std::string& path) {
     nlohmann::ordered_json j = nlohmann::ordered_json::parse(isbs::test::read_text(path));
     j.erase("provenance");
     return j.dump();
+}
+
+/// The outputs of `isbs run` on a test campaign at 1 and at 2 threads.
+struct TwoRuns {
+    std::string summary[2];  ///< summary.json without provenance
+    std::string runs_csv[2];
+    std::string report[2];
+};
+
+TwoRuns run_on_one_and_two_threads(const std::string& campaign) {
+    TwoRuns runs;
+    for (const int threads : {1, 2}) {
+        const std::string dir = isbs::test::make_temp_dir();
+        const auto run = run_isbs("run " + test_campaign(campaign) + " --out out --threads " + std::to_string(threads), dir);
+        REQUIRE(run.exit_code == 0);
+        const auto k = static_cast<std::size_t>(threads - 1);
+        runs.summary[k] = without_provenance(dir + "/out/summary.json");
+        runs.runs_csv[k] = isbs::test::read_text(dir + "/out/runs.csv");
+        runs.report[k] = isbs::test::read_text(dir + "/out/report.html");
+    }
+    return runs;
 }
 
 }  // namespace
@@ -167,20 +190,12 @@ TEST_CASE("a replicated design's probability is the Student-t interval over its 
 TEST_CASE("a sensitivity campaign: an input no landing reads has total index exactly 0, the runway condition "
           "dominates, and the summary is the same on 1 and 2 threads",
           "[campaigns][sensitivity]") {
-    std::string summaries[2];
-    for (const int threads : {1, 2}) {
-        const std::string dir = isbs::test::make_temp_dir();
-        const auto run = run_isbs("run " + test_campaign("sensitivity-small.toml") + " --out out --threads " +
-                                      std::to_string(threads),
-                                  dir);
-        REQUIRE(run.exit_code == 0);
-        summaries[threads - 1] = without_provenance(dir + "/out/summary.json");
-        const std::string report = isbs::test::read_text(dir + "/out/report.html");
-        CHECK(report.find("id=sensitivity") != std::string::npos);
-        CHECK(report.find("indices of stop_distance_m, isbs") != std::string::npos);
-    }
-    CHECK(summaries[0] == summaries[1]);
-    const auto j = nlohmann::json::parse(summaries[0]);
+    const TwoRuns runs = run_on_one_and_two_threads("sensitivity-small.toml");
+    CHECK(runs.summary[0] == runs.summary[1]);
+    CHECK(runs.runs_csv[0] == runs.runs_csv[1]);
+    CHECK(runs.report[0].find("id=sensitivity") != std::string::npos);
+    CHECK(runs.report[0].find("indices of stop_distance_m, isbs") != std::string::npos);
+    const auto j = nlohmann::json::parse(runs.summary[0]);
     CHECK(j["campaign"]["runs"] == 48 * 5);
     const auto& stop = j["configurations"]["isbs"]["sensitivity"]["stop_distance_m"];
     for (const char* input : {"run.v0", "sizing.p_min", "runway"}) {
@@ -198,22 +213,31 @@ TEST_CASE("a sensitivity campaign: an input no landing reads has total index exa
 
 TEST_CASE("an lhs campaign reports t-intervals over its replicates and the same bytes on 1 and 2 threads",
           "[campaigns][designs]") {
-    std::string summaries[2], csv[2];
-    for (const int threads : {1, 2}) {
-        const std::string dir = isbs::test::make_temp_dir();
-        const auto run = run_isbs("run " + test_campaign("lhs-small.toml") + " --out out --threads " +
-                                      std::to_string(threads),
-                                  dir);
-        REQUIRE(run.exit_code == 0);
-        summaries[threads - 1] = without_provenance(dir + "/out/summary.json");
-        csv[threads - 1] = isbs::test::read_text(dir + "/out/runs.csv");
-    }
-    CHECK(summaries[0] == summaries[1]);
-    CHECK(csv[0] == csv[1]);
-    const auto j = nlohmann::json::parse(summaries[0]);
+    const TwoRuns runs = run_on_one_and_two_threads("lhs-small.toml");
+    CHECK(runs.summary[0] == runs.summary[1]);
+    CHECK(runs.runs_csv[0] == runs.runs_csv[1]);
+    const auto j = nlohmann::json::parse(runs.summary[0]);
     CHECK(j["campaign"]["design"] == "lhs");
     CHECK(j["campaign"]["replicates"] == 4);
-    const std::string method = j["configurations"]["isbs"]["overrun"]["method"];
-    CHECK((method.find("Student-t over 4 independent lhs replicates") != std::string::npos ||
-           method.find("Clopper-Pearson over the pooled runs of 4 lhs replicates") != std::string::npos));
+    // The overrun interval, recomputed from runs.csv: each replicate's 16 runs give a
+    // frequency, and the four frequencies a Student-t interval.
+    std::istringstream csv(runs.runs_csv[0]);
+    std::string line;
+    std::getline(csv, line);
+    std::vector<double> frequencies(4, 0.0);
+    while (std::getline(csv, line)) {
+        std::vector<std::string> cells;
+        std::istringstream row(line);
+        for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+        if (cells[2] != "isbs") continue;
+        const bool overrun = cells[10] != "1" || std::stod(cells[12]) > 1300;
+        frequencies[static_cast<std::size_t>(std::stol(cells[0]) / 16)] += overrun ? 1.0 / 16 : 0.0;
+    }
+    REQUIRE(frequencies[0] != frequencies[1]);
+    const MeanInterval t = mean_interval(frequencies, 0.95);
+    const auto& overrun = j["configurations"]["isbs"]["overrun"];
+    CHECK(overrun["method"] == "Student-t over 4 independent lhs replicates");
+    CHECK(overrun["probability"].get<double>() == Approx(t.mean).epsilon(1e-12));
+    CHECK(overrun["ci_low"].get<double>() == Approx(t.low).epsilon(1e-12));
+    CHECK(overrun["ci_high"].get<double>() == Approx(t.high).epsilon(1e-12));
 }
