@@ -36,6 +36,9 @@ const std::array kTable = {
     ParameterInfo{"runway.C", "-", 1.9, 0.1, 10, "magic-formula shape factor (dry)", ISBS_FIELD(runway.C)},
     ParameterInfo{"runway.D", "-", 0.232, 0, 2, "magic-formula peak friction coefficient (dry)", ISBS_FIELD(runway.D)},
     ParameterInfo{"runway.E", "-", 0.97, -10, 1, "magic-formula curvature factor (dry)", ISBS_FIELD(runway.E)},
+    ParameterInfo{"runway.friction_factor", "-", 1, 0.1, 2,
+                  "scales the true runway's peak friction D, also a runway condition's (the controller keeps the nominal D)",
+                  ISBS_FIELD(run.runway_friction_factor)},
 
     ParameterInfo{"brake.torque_gain", "N*m/Pa", 1.1e-3, 1e-9, 1, "k_T = f_c R_b A_b N_f, lumped", ISBS_FIELD(brake.torque_gain_nmpa)},
     ParameterInfo{"brake.p_return", "Pa", 0.3e6, 0, 1e8, "return-spring pressure", ISBS_FIELD(brake.return_pressure_pa)},

@@ -133,6 +133,9 @@ struct RunParameters {
     double max_time_s;
     double hold_speed_time_s;  ///< test-bench drum: v reset to v0 at ticks before this
     double max_distance_m;     ///< the run ends (an overrun) once x passes this; 0: no limit
+    /// Scales the true runway's peak friction D (the scenario's or the drawn condition's,
+    /// faults/run.h): runway friction scatter beside a runway condition.
+    double runway_friction_factor;
 };
 
 /// The supply-pressure monitor of the redundancy configurations (FAULTS.md §3).

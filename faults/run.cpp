@@ -7,6 +7,7 @@ namespace isbs {
 Parameters prepare_plant(const RunSpec& spec) {
     Parameters plant = spec.plant;
     if (!spec.runway.empty()) plant.runway = require_runway_condition(spec.runway, "runway").coefficients;
+    plant.runway.D *= plant.run.runway_friction_factor;
     for (const FaultSpec& fault : spec.faults)
         if (const auto edit = fault.info().effect.edit_plant) edit(plant, fault);
     return plant;

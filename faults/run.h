@@ -26,8 +26,9 @@ struct RunOutcome {
     std::optional<double> monitor_trip_time_s;
 };
 
-/// The true plant of a run: the runway condition's coefficients and the latent
-/// faults' plant edits (FaultEffect::edit_plant) applied to `spec.plant`.
+/// The true plant of a run: the runway condition's coefficients, the peak friction
+/// scaled by runway.friction_factor (D ← D f), and the latent faults' plant edits
+/// (FaultEffect::edit_plant), applied to `spec.plant`.
 Parameters prepare_plant(const RunSpec& spec);
 
 /// One run's true plant and fault injector in reusable storage (simulate_run's, or a
