@@ -134,3 +134,22 @@ TEST_CASE("a runway condition changes the plant only, never the controller's nom
     CHECK(spec.plant.runway.D == 0.232);
     CHECK(design_controller(spec.plant).nominal.runway.D == 0.232);
 }
+
+TEST_CASE("runway.friction_factor scales the true peak friction, a drawn condition's too, and 1 changes no bit",
+          "[faults][runway]") {
+    RunSpec spec;
+    spec.plant = load_scenario("paper-sim").parameters;
+    CHECK(prepare_plant(spec).runway.D == spec.plant.runway.D);
+    spec.plant.run.runway_friction_factor = 0.9;
+    CHECK(prepare_plant(spec).runway.D == 0.232 * 0.9);
+    spec.runway = "wet";
+    const Parameters wet = prepare_plant(spec);
+    CHECK(wet.runway.D == 0.16 * 0.9);
+    CHECK(wet.runway.B == 12);
+    CHECK(design_controller(spec.plant).nominal.runway.D == 0.232);
+    // Less friction, a longer stop.
+    LandingWorkspace workspace;
+    const LandingResult scaled =
+        simulate_run(spec, design_controller(spec.plant), integrator_settings(spec.plant), workspace).landing;
+    CHECK(scaled.stop_distance_m > run_paper_sim({}, "isbs", "wet").landing.stop_distance_m);
+}
