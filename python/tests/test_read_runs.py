@@ -87,3 +87,15 @@ def test_simulate_many_reproduces_the_campaigns_fault_free_landings(campaign):
             assert got.view(np.uint64).tolist() == want.view(np.uint64).tolist(), (configuration, runway)
             compared += len(rows)
     assert compared > 30
+
+
+def test_run_campaign_returns_the_sensitivity_indices(tmp_path, source_dir):
+    """A sensitivity campaign's summary carries its Sobol' indices, as summary.json does."""
+    path = os.path.join(source_dir, "tests", "campaigns", "sensitivity-small.toml")
+    summary = isbs.run_campaign(path, out=str(tmp_path / "out"), threads=2)
+    assert summary == read_json(str(tmp_path / "out"))
+    stop = summary["configurations"]["isbs"]["sensitivity"]["stop_distance_m"]
+    assert set(stop) == {"run.v0", "sizing.p_min", "runway"}
+    assert stop["sizing.p_min"]["total"] == 0.0
+    low, high = stop["runway"]["total_ci"]
+    assert low <= stop["runway"]["total"] <= high
