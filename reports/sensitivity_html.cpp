@@ -47,7 +47,8 @@ void write_output(std::ostream& out, const OutputSensitivity& o, const std::vect
         total.y.push_back(e.total);
     }
     out << "<div class=plots>"
-        << bar_chart({"Sobol' indices of " + o.output + ", " + configuration, {"input"}, {"index", false, 0.0, std::nullopt}},
+        << bar_chart({"Sobol' indices of " + o.output + ", " + configuration, {"input"}, {"index", false, 0.0, std::nullopt},
+                      std::max(640.0, 110.0 * static_cast<double>(inputs.size()))},
                      inputs, {first, total})
         << "</div>\n";
 }
