@@ -52,12 +52,13 @@ struct RunOptions {
     bool resume = false;
 };
 
-/// A subset campaign (mode = "subset"): one subset simulation per configuration, seconds
-/// to minutes, so no checkpoint, shards or MPI ranks; its outputs are written at the end.
+/// --threads, or every core.
 int thread_count(const RunOptions& options) {
     return options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+/// A subset campaign (mode = "subset"): one subset simulation per configuration, seconds
+/// to minutes, so no checkpoint, shards or MPI ranks; its outputs are written at the end.
 int run_subset(const Campaign& campaign, const RunOptions& options, int threads) {
     const char* refused = options.sharded ? "--shard" : options.resume ? "--resume" : nullptr;
 #ifdef ISBS_WITH_MPI
@@ -147,7 +148,8 @@ int run_run(const RunOptions& options) {
     std::signal(SIGTERM, SIG_DFL);
     if (result.interrupted) {
         std::cerr << "\nisbs: interrupted; finished runs are kept in " << checkpoint_path
-                  << "; continue with: isbs run " << options.file << " --out " << out << " --resume\n";
+                  << "; continue with: isbs run " << options.file << (shard ? " --shard " + options.shard : "")
+                  << " --out " << out << " --resume\n";
         return 130;
     }
     progress.finish(result.wall_time_s);
