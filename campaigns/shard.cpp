@@ -37,7 +37,7 @@ ShardSpec parse_shard(std::string_view text) {
 
 ShardManifest shard_manifest(const Campaign& campaign, ShardSpec shard) {
     const auto bound = [&](int k) { return static_cast<long>(static_cast<long long>(k) * campaign.runs / shard.count); };
-    return {campaign.file, campaign.file_hash, shard, bound(shard.index - 1), bound(shard.index)};
+    return {campaign.file, campaign.file_hash, shard, bound(shard.index - 1), bound(shard.index), std::nullopt};
 }
 
 std::string manifest_json(const ShardManifest& m) {
@@ -45,6 +45,7 @@ std::string manifest_json(const ShardManifest& m) {
                              {"campaign_hash", m.campaign_hash}, {"shard", m.shard.index},
                              {"shards", m.shard.count},    {"run_begin", m.run_begin},
                              {"run_end", m.run_end}};
+    if (m.wall_time_s) j["wall_time_s"] = *m.wall_time_s;
     return j.dump(2) + "\n";
 }
 
@@ -54,8 +55,10 @@ ShardManifest read_manifest(const std::string& path) {
         if (j.at("schema") != "isbs.shard/1") throw InputError({path, 0, "schema"}, "not an isbs shard manifest");
         for (const char* key : {"shard", "shards", "run_begin", "run_end"})
             if (!j.at(key).is_number_integer()) throw InputError({path, 0, key}, "not a whole number");
-        return {j.at("campaign_file"), j.at("campaign_hash"), {j.at("shard"), j.at("shards")}, j.at("run_begin"),
-                j.at("run_end")};
+        ShardManifest m{j.at("campaign_file"), j.at("campaign_hash"), {j.at("shard"), j.at("shards")},
+                        j.at("run_begin"), j.at("run_end"), std::nullopt};
+        if (j.contains("wall_time_s")) m.wall_time_s = j.at("wall_time_s").get<double>();
+        return m;
     } catch (const nlohmann::json::exception& error) {
         throw InputError({path, 0, ""}, std::string("not an isbs shard manifest: ") + error.what());
     }

@@ -5,6 +5,7 @@
 // shard.json which runs it holds; `isbs merge` checks that shards of one campaign
 // cover every run exactly once.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,9 @@ struct ShardManifest {
     std::string campaign_hash;
     ShardSpec shard;
     long run_begin = 0, run_end = 0;   ///< runs [run_begin, run_end) of every stratum and configuration
+    /// The wall time of the run that finished the shard (a resumed one's last attempt);
+    /// absent in manifests written before it was recorded.
+    std::optional<double> wall_time_s;
 };
 
 ShardManifest shard_manifest(const Campaign& campaign, ShardSpec shard);

@@ -87,8 +87,14 @@ int run_merge(const MergeOptions& options) {
     sync_rename(records_path + ".partial", records_path);
     const Checkpoint records(records_path, campaign.file_hash, codec.length(), slots, true);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return write_campaign_outputs(options.out, campaign, records, campaign.runs,
-                                  make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, 0, started_utc, wall_s, false));
+    Provenance provenance = make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, 0, started_utc, wall_s, false);
+    provenance.shards = static_cast<int>(shards.size());
+    provenance.shards_wall_time_s = 0.0;
+    for (const auto& [dir, manifest] : shards)
+        provenance.shards_wall_time_s =
+            provenance.shards_wall_time_s && manifest.wall_time_s ? std::optional(*provenance.shards_wall_time_s + *manifest.wall_time_s)
+                                                                  : std::nullopt;
+    return write_campaign_outputs(options.out, campaign, records, campaign.runs, provenance);
 }
 
 }  // namespace

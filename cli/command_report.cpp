@@ -44,8 +44,11 @@ int run_report(const ReportOptions& options) {
     const CampaignStatistics statistics = campaign_statistics(campaign, records, runs_done);
 
     const auto& p = summary["provenance"];
-    const Provenance provenance{p["version"], p["git_commit"], p["compiler"], p["host"], p["started_utc"],
-                                p["threads"].get<int>(), p["wall_time_s"].get<double>(), p["stopped_early"].get<bool>()};
+    Provenance provenance{p["version"], p["git_commit"], p["compiler"], p["host"], p["started_utc"],
+                          p["threads"].get<int>(), p["wall_time_s"].get<double>(), p["stopped_early"].get<bool>(),
+                          p.value("shards", 0), std::nullopt};
+    if (p.contains("shards_wall_time_s") && p["shards_wall_time_s"].is_number())
+        provenance.shards_wall_time_s = p["shards_wall_time_s"].get<double>();
     write_report_files(options.dir, campaign, records, statistics, provenance);
     std::cout << "report: " << options.dir << "/report.html\n";
     return statistics.all_criteria_hold ? 0 : 1;

@@ -157,6 +157,7 @@ int run_run(const RunOptions& options) {
     // A shard keeps its records and says which runs they are; `isbs merge` makes the outputs.
     if (shard) {
         sync_rename(checkpoint_path, out + "/records.bin");
+        shard->wall_time_s = result.wall_time_s;
         AtomicFile file(out + "/shard.json");
         file.stream() << manifest_json(*shard);
         file.commit();

@@ -432,7 +432,11 @@ void write_provenance(std::ostream& out, const Provenance& p) {
         << xml_escape(p.git_commit) << ")</td></tr><tr><th>compiler</th><td>" << xml_escape(p.compiler)
         << "</td></tr><tr><th>host</th><td>" << xml_escape(p.host) << "</td></tr><tr><th>started</th><td>"
         << xml_escape(p.started_utc) << "</td></tr><tr><th>threads</th><td>" << p.threads
-        << "</td></tr><tr><th>wall time</th><td>" << num(p.wall_time_s) << " s</td></tr>"
+        << "</td></tr><tr><th>wall time</th><td>" << num(p.wall_time_s) << " s"
+        << (p.shards > 0 ? " (the merge of " + std::to_string(p.shards) + " shards; the shards took " +
+                               (p.shards_wall_time_s ? num(*p.shards_wall_time_s) + " s together)" : "an unrecorded time)")
+                         : "")
+        << "</td></tr>"
         << (p.stopped_early ? "<tr><th>stopping rule</th><td>ended the campaign early</td></tr>" : "") << "</table>\n";
 }
 

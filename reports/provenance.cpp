@@ -24,7 +24,8 @@ std::string host_name() {
 
 Provenance make_provenance(const std::string& version, const std::string& git_commit, int threads,
                            const std::string& started_utc, double wall_time_s, bool stopped_early) {
-    return {version, git_commit, "g++ " __VERSION__, host_name(), started_utc, threads, wall_time_s, stopped_early};
+    return {version, git_commit, "g++ " __VERSION__, host_name(), started_utc, threads, wall_time_s, stopped_early, 0,
+            std::nullopt};
 }
 
 }  // namespace isbs

@@ -124,6 +124,11 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                        {"compiler", provenance.compiler},       {"host", provenance.host},
                        {"started_utc", provenance.started_utc}, {"threads", provenance.threads},
                        {"wall_time_s", provenance.wall_time_s}, {"stopped_early", provenance.stopped_early}};
+    if (provenance.shards > 0) {
+        j["provenance"]["shards"] = provenance.shards;
+        j["provenance"]["shards_wall_time_s"] =
+            provenance.shards_wall_time_s ? Json(*provenance.shards_wall_time_s) : Json(nullptr);
+    }
 
     Json per_configuration = Json::object();
     for (const ConfigurationStatistics& c : s.configurations) {

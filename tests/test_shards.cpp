@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <tuple>
 
@@ -39,6 +40,15 @@ void check_merge_equals_single(const std::string& campaign, int shards) {
         folders += " s" + std::to_string(k);
     }
     REQUIRE(run_isbs("merge" + folders + " --out merged", dir).exit_code == 0);
+    // The merged provenance adds the shards' wall times up (each manifest records its own).
+    double shards_wall_time_s = 0;
+    for (int k = 1; k <= shards; ++k)
+        shards_wall_time_s += nlohmann::json::parse(read_text(dir + "/s" + std::to_string(k) + "/shard.json"))
+                                  .at("wall_time_s")
+                                  .get<double>();
+    const auto provenance = nlohmann::json::parse(read_text(dir + "/merged/summary.json")).at("provenance");
+    CHECK(provenance.at("shards") == shards);
+    CHECK(provenance.at("shards_wall_time_s").get<double>() == Approx(shards_wall_time_s).epsilon(1e-12));
     CHECK(read_text(dir + "/merged/runs.csv") == read_text(dir + "/whole/runs.csv"));
     CHECK(without_provenance(read_text(dir + "/merged/summary.json")) ==
           without_provenance(read_text(dir + "/whole/summary.json")));
