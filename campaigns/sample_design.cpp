@@ -66,8 +66,9 @@ void RunUniforms::fill(long run, std::span<double> out, std::vector<double>& scr
     const auto seed = campaign_.seed;
     const std::size_t d = uncertain_.size();
     if (campaign_.mode == CampaignMode::sensitivity) {
-        // Every draw from its stream at the run itself, then the uncertain ones from the pick-freeze cell.
-        for (std::size_t i = 0; i < draws_.size(); ++i) out[i] = stream_uniform(seed, draws_[i].stream, run);
+        // The draws with one value from their stream at the run itself, the uncertain ones from the pick-freeze cell.
+        for (std::size_t i = 0; i < draws_.size(); ++i)
+            if (!draws_[i].uncertain) out[i] = stream_uniform(seed, draws_[i].stream, run);
         const PickFreezeCell cell = pick_freeze_cell(run, campaign_.base_samples);
         scratch.resize(3 * d);
         const std::span<double> design_point(scratch.data(), 2 * d), point(scratch.data() + 2 * d, d);

@@ -23,9 +23,6 @@
 namespace isbs {
 namespace {
 
-std::string num(double value, int significant = 4) { return html_number(value, significant); }
-std::string interval(const ProbabilityEstimate& e) { return html_interval(e); }
-
 std::string config_id(Configuration c) { return std::string(configuration_info(c).id); }
 
 /// One tick of a re-simulated run, decimated for plotting.
@@ -79,14 +76,14 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
            "<th>confidence bound</th><th>limit</th><th>result</th></tr>\n";
     for (const auto& r : s.criteria) {
         std::string limit;
-        if (r.criterion->max) limit += "≤ " + num(*r.criterion->max);
-        if (r.criterion->min) limit += (limit.empty() ? "" : ", ") + std::string("≥ ") + num(*r.criterion->min);
+        if (r.criterion->max) limit += "≤ " + html_number(*r.criterion->max);
+        if (r.criterion->min) limit += (limit.empty() ? "" : ", ") + std::string("≥ ") + html_number(*r.criterion->min);
         if (r.criterion->per == CriterionPer::flight_hour) limit += " per flight hour";
         out << "<tr><td>" << xml_escape(r.criterion->name) << "</td><td>" << config_id(r.configuration) << "</td><td><code>"
             << r.criterion->metric.name << "</code>" << (r.criterion->stratum.empty() ? "" : " (" + r.criterion->stratum + ")")
-            << "</td><td class=n>" << (r.undefined.empty() ? num(r.value) : xml_escape(r.undefined))
-            << "</td><td class=n>" << (r.bound ? num(*r.bound) : "–")
-            << (r.cov ? " <span class=dim>(estimate × (1 ± " + num(kSubsetCovMargin) + " CoV), CoV " + num(*r.cov) +
+            << "</td><td class=n>" << (r.undefined.empty() ? html_number(r.value) : xml_escape(r.undefined))
+            << "</td><td class=n>" << (r.bound ? html_number(*r.bound) : "–")
+            << (r.cov ? " <span class=dim>(estimate × (1 ± " + html_number(kSubsetCovMargin) + " CoV), CoV " + html_number(*r.cov) +
                             ": a margin, not a confidence bound)</span>"
                       : "")
             << "</td><td>" << limit << "</td><td>" << (r.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>")
@@ -99,14 +96,14 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
 std::string runs_text(const Campaign& c) {
     if (c.mode == CampaignMode::subset)
         return "adaptive: " + std::to_string(c.subset.samples_per_level) + " landings a level (" +
-               num(c.subset.level_probability * 100) + " % of them seed the next level's chains), until the runway "
+               html_number(c.subset.level_probability * 100) + " % of them seed the next level's chains), until the runway "
                "length is reached or " + std::to_string(c.subset.max_levels) + " levels, per configuration";
     if (c.allocation == RunAllocation::equal)
         return std::to_string(c.runs) + (c.mode == CampaignMode::stratified ? " per stratum" : "") + " per configuration";
     long total = 0;
     for (const long n : c.stratum_runs) total += n;
     std::string text = std::to_string(total) + " per configuration, allocated to the strata from their weights for a "
-                       "failure-risk upper bound of " + num(c.target->upper) + " per " +
+                       "failure-risk upper bound of " + html_number(c.target->upper) + " per " +
                        (c.target->per == CriterionPer::flight_hour ? "flight hour" : "landing") +
                        " if no attributable event occurs, in";
     for (const Configuration k : c.target->configurations) text += " " + config_id(k);
@@ -119,7 +116,7 @@ void write_campaign(std::ostream& out, const Campaign& c) {
         << ")</span></td></tr><tr><th>scenario</th><td>" << xml_escape(c.scenario.name) << "</td></tr><tr><th>seed</th><td>"
         << c.seed << "</td></tr><tr><th>mode</th><td>" << mode_name(c.mode)
         << (c.mode == CampaignMode::stratified ? ", fault combinations up to order " + std::to_string(c.max_order) : "")
-        << (c.mode == CampaignMode::importance ? ", bias " + num(c.bias) : "")
+        << (c.mode == CampaignMode::importance ? ", bias " + html_number(c.bias) : "")
         << (c.replicated_design() ? ", design " + std::string(design_name(c.design)) + " in " +
                                         std::to_string(c.replicates) + " independent replicates of " +
                                         std::to_string(c.runs / c.replicates) +
@@ -133,9 +130,9 @@ void write_campaign(std::ostream& out, const Campaign& c) {
         << runs_text(c) << "</td></tr>"
         << "<tr><th>configurations</th><td>";
     for (const auto k : c.configurations) out << config_id(k) << " ";
-    out << "</td></tr><tr><th>runway available</th><td>" << num(c.runway_length_m) << " m</td></tr>"
-        << "<tr><th>landings per flight hour</th><td>1 per " << num(c.flight_hours) << " h</td></tr>"
-        << "<tr><th>confidence</th><td>" << num(c.confidence) << "</td></tr></table>\n";
+    out << "</td></tr><tr><th>runway available</th><td>" << html_number(c.runway_length_m) << " m</td></tr>"
+        << "<tr><th>landings per flight hour</th><td>1 per " << html_number(c.flight_hours) << " h</td></tr>"
+        << "<tr><th>confidence</th><td>" << html_number(c.confidence) << "</td></tr></table>\n";
     out << "<h3>Uncertain inputs (plant only; the controller keeps the scenario's values)</h3>\n<table>"
            "<tr><th>input</th><th>distribution</th></tr>";
     for (const auto& input : c.inputs)
@@ -143,7 +140,7 @@ void write_campaign(std::ostream& out, const Campaign& c) {
     out << "</table>\n<h3>Faults</h3>\n<table><tr><th>fault</th><th>probability per landing</th><th>onset (s)</th>"
            "<th>parameters</th></tr>";
     for (const auto& f : c.faults) {
-        out << "<tr><td>" << f.name << "</td><td class=n>" << num(f.probability) << "</td><td>"
+        out << "<tr><td>" << f.name << "</td><td class=n>" << html_number(f.probability) << "</td><td>"
             << xml_escape(describe(f.onset_s)) << "</td><td>";
         if (!f.mode.names.empty()) out << "mode " << xml_escape(describe(f.mode)) << "; ";
         for (const auto& p : f.parameters) out << p.key << " " << xml_escape(describe(p.distribution)) << "; ";
@@ -154,28 +151,28 @@ void write_campaign(std::ostream& out, const Campaign& c) {
 
 /// An order statistic of stop distance: "≥ value (censored)" when runs that did not stop reach it.
 std::string order_statistic(const DistributionSummary& summary, double value) {
-    return summary.is_censored(value) ? "≥ " + num(value) + " <span class=dim>(censored)</span>" : num(value);
+    return summary.is_censored(value) ? "≥ " + html_number(value) + " <span class=dim>(censored)</span>" : html_number(value);
 }
 
 void write_cut_sets(std::ostream& out, const Campaign& campaign, const CampaignStatistics& s) {
     out << "<h3>Cut sets of the failure condition (fault combinations with attributable overruns)</h3>\n"
            "<p class=dim>Ranked by contribution w·k/n to the failure risk; conditional = P(attributable overrun | "
-           "combination) with its " << num(campaign.confidence * 100, 3) << " % Clopper-Pearson interval. Also in "
+           "combination) with its " << html_number(campaign.confidence * 100, 3) << " % Clopper-Pearson interval. Also in "
            "<code>cutsets.csv</code> and, as Open-PSA fault trees, <code>fault_trees.xml</code>.</p>\n";
     for (const auto& c : s.configurations) {
         const FailureCutSets& cuts = c.cut_sets;
         out << "<p><strong>" << config_id(c.configuration) << "</strong>: ";
         if (cuts.cut_set_count == 0) {
-            out << "no attributable overrun observed; failure risk upper bound " << num(cuts.upper)
+            out << "no attributable overrun observed; failure risk upper bound " << html_number(cuts.upper)
                 << " per landing.</p>\n";
             continue;
         }
         out << cuts.cut_set_count << " cut sets; ";
         if (campaign.plain_sampling())
-            out << "their contributions, post-stratified by fault combination, sum to " << num(cuts.estimate)
-                << " (upper bound " << num(cuts.upper) << ") per landing; the failure risk above is the plain k/n";
+            out << "their contributions, post-stratified by fault combination, sum to " << html_number(cuts.estimate)
+                << " (upper bound " << html_number(cuts.upper) << ") per landing; the failure risk above is the plain k/n";
         else
-            out << "failure risk " << num(cuts.estimate) << " (upper bound " << num(cuts.upper) << ") per landing";
+            out << "failure risk " << html_number(cuts.estimate) << " (upper bound " << html_number(cuts.upper) << ") per landing";
         out << ".</p>\n<table><tr><th>rank</th><th>combination</th>"
                "<th>P(combination)</th><th>runs</th><th>attributable overruns</th><th>conditional</th>"
                "<th>contribution</th><th>cumulative share</th></tr>";
@@ -183,9 +180,9 @@ void write_cut_sets(std::ostream& out, const Campaign& campaign, const CampaignS
             const CutSet& cut = cuts.combinations[static_cast<std::size_t>(k)];
             out << "<tr><td class=n>" << k + 1 << "</td><td>" << xml_escape(cut.label)
                 << (cut.minimal ? "" : " <span class=dim>(not minimal: a sub-combination already causes it)</span>")
-                << "</td><td class=n>" << num(cut.weight) << "</td><td class=n>" << cut.trials << "</td><td class=n>"
-                << cut.events << "</td><td class=n>" << interval(cut.conditional) << "</td><td class=n>"
-                << num(cut.contribution) << "</td><td class=n>" << num(100 * cut.cumulative_share, 3) << " %</td></tr>";
+                << "</td><td class=n>" << html_number(cut.weight) << "</td><td class=n>" << cut.trials << "</td><td class=n>"
+                << cut.events << "</td><td class=n>" << html_interval(cut.conditional) << "</td><td class=n>"
+                << html_number(cut.contribution) << "</td><td class=n>" << html_number(100 * cut.cumulative_share, 3) << " %</td></tr>";
         }
         out << "</table>\n";
     }
@@ -201,13 +198,13 @@ void write_strata(std::ostream& out, const CampaignStatistics& s) {
     out << "</tr>";
     for (std::size_t k = 0; k < s.configurations.front().strata.size(); ++k) {
         const StratumSummary& first = s.configurations.front().strata[k];
-        out << "<tr><td>" << xml_escape(first.label) << "</td><td class=n>" << num(first.weight) << "</td>";
+        out << "<tr><td>" << xml_escape(first.label) << "</td><td class=n>" << html_number(first.weight) << "</td>";
         for (const auto& c : s.configurations) {
             const StratumSummary& st = c.strata[k];
             out << "<td class=n>" << st.attributable_overruns << " / " << st.runs << " "
                 << (st.inert()                ? "<span class=dim>inert in this configuration: exactly 0</span>"
                     : !st.landings_of.empty() ? "<span class=dim>(the landings of " + xml_escape(st.landings_of) + ")</span>"
-                                              : interval(st.attributable_conditional))
+                                              : html_interval(st.attributable_conditional))
                 << "</td>";
         }
         out << "</tr>";
@@ -236,7 +233,7 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
              {"mean", &DistributionSummary::mean}, {"sd", &DistributionSummary::sd}})
         row("stop distance " + label + " (m)", [&](const ConfigurationStatistics& c) {
-            return num(c.stop_distance_m.*pick) + (c.stop_distance_m.moments_censored() ? " <span class=dim>(with censored runs)</span>" : "");
+            return html_number(c.stop_distance_m.*pick) + (c.stop_distance_m.moments_censored() ? " <span class=dim>(with censored runs)</span>" : "");
         });
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
              {"P50", &DistributionSummary::p50}, {"P90", &DistributionSummary::p90}, {"P95", &DistributionSummary::p95},
@@ -246,24 +243,24 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
              {"P50", &DistributionSummary::p50}, {"P99", &DistributionSummary::p99}, {"min", &DistributionSummary::min}})
         row("median brake pressure " + label + " (MPa)",
-            [&](const ConfigurationStatistics& c) { return num(c.brake_pressure_median_pa.*pick * 1e-6); });
-    row("P(overrun) per landing", [](const ConfigurationStatistics& c) { return interval(c.overrun); });
-    row("performance risk P(overrun, no fault)", [](const ConfigurationStatistics& c) { return interval(c.performance_overrun); });
-    row("failure risk P(attributable overrun)", [](const ConfigurationStatistics& c) { return interval(c.failure_overrun); });
+            [&](const ConfigurationStatistics& c) { return html_number(c.brake_pressure_median_pa.*pick * 1e-6); });
+    row("P(overrun) per landing", [](const ConfigurationStatistics& c) { return html_interval(c.overrun); });
+    row("performance risk P(overrun, no fault)", [](const ConfigurationStatistics& c) { return html_interval(c.performance_overrun); });
+    row("failure risk P(attributable overrun)", [](const ConfigurationStatistics& c) { return html_interval(c.failure_overrun); });
     row("P(overrun, ≥ 1 fault) <span class=dim>(what a crew sees; not the failure condition)</span>",
-        [](const ConfigurationStatistics& c) { return interval(c.overrun_with_faults); });
+        [](const ConfigurationStatistics& c) { return html_interval(c.overrun_with_faults); });
     row("twins simulated <span class=dim>(their share of integrator steps)</span>", [](const ConfigurationStatistics& c) {
         const double share = c.twins.run_steps > 0 ? static_cast<double>(c.twins.simulated_steps) /
                                                          static_cast<double>(c.twins.run_steps)
                                                    : 0.0;
-        return std::to_string(c.twins.simulated) + " <span class=dim>(" + num(100 * share, 3) + " %)</span>";
+        return std::to_string(c.twins.simulated) + " <span class=dim>(" + html_number(100 * share, 3) + " %)</span>";
     });
     out << "</table>\n<p>An overrun is <em>attributable</em> to the faults when the same landing (same inputs, same "
            "configuration) without any fault, its twin, stops on the runway; the failure risk and the hazard classes "
-           "count only attributable outcomes.</p>\n<p class=dim>Intervals: " << num(campaign.confidence * 100, 3) << " %, "
+           "count only attributable outcomes.</p>\n<p class=dim>Intervals: " << html_number(campaign.confidence * 100, 3) << " %, "
         << (s.configurations.empty() ? "" : s.configurations.front().overrun.method)
         << (campaign.mode == CampaignMode::stratified ? "; residual mass of combinations not enumerated " +
-                                                            num(s.residual_mass) + " (added to every upper bound)"
+                                                            html_number(s.residual_mass) + " (added to every upper bound)"
                                                       : "")
         << ". Runs that did not stop count as overruns; a stop-distance statistic marked ≥ is a lower bound, because "
            "runs that did not stop (censored at the distance where they ended) reach it.</p>\n";
@@ -273,8 +270,8 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
     for (const auto& c : s.configurations)
         for (const auto& h : c.hazards)
             out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << h.name << "</td><td>" << h.outcome
-                << "</td><td class=n>" << num(h.per_flight_hour) << "</td><td class=n>" << num(h.upper_per_flight_hour)
-                << "</td><td class=n>≤ " << num(h.band_per_flight_hour) << "</td><td>"
+                << "</td><td class=n>" << html_number(h.per_flight_hour) << "</td><td class=n>" << html_number(h.upper_per_flight_hour)
+                << "</td><td class=n>≤ " << html_number(h.band_per_flight_hour) << "</td><td>"
                 << (h.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>") << "</td></tr>";
     out << "</table>\n<h3>Single-failure check (stop distance with one failure ≤ 2× fault-free)</h3>\n<table><tr>"
            "<th>configuration</th><th>fault</th><th>runs</th><th>worst stop (m)</th><th>reference (m)</th>"
@@ -282,9 +279,9 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
     for (const auto& c : s.configurations)
         for (const auto& f : c.single_failures)
             out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << f.fault << "</td><td class=n>" << f.runs
-                << "</td><td class=n>" << (f.worst_censored ? "≥ " : "") << num(f.worst_stop_distance_m)
+                << "</td><td class=n>" << (f.worst_censored ? "≥ " : "") << html_number(f.worst_stop_distance_m)
                 << (f.worst_censored ? " <span class=dim>(did not stop)</span>" : "") << "</td><td class=n>"
-                << num(f.reference_m) << "</td><td class=n>" << (f.worst_censored ? "≥ " : "") << num(f.worst_ratio, 3)
+                << html_number(f.reference_m) << "</td><td class=n>" << (f.worst_censored ? "≥ " : "") << html_number(f.worst_ratio, 3)
                 << "</td><td>"
                 << (f.runs == 0 ? "no runs" : f.holds ? "<span class=pass>PASS</span>" : "<span class=fail>FAIL</span>")
                 << "</td></tr>";
@@ -295,9 +292,9 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
         for (const auto& f : c.faults)
             out << "<tr><td>" << config_id(c.configuration) << "</td><td>" << f.fault
                 << (f.acts ? "" : " <span class=dim>(inert in this configuration)</span>") << "</td><td class=n>"
-                << f.runs_with << "</td><td class=n>" << f.overruns << "</td><td class=n>" << interval(f.conditional)
+                << f.runs_with << "</td><td class=n>" << f.overruns << "</td><td class=n>" << html_interval(f.conditional)
                 << "</td><td class=n>" << f.attributable_overruns << "</td><td class=n>"
-                << interval(f.attributable_conditional) << "</td></tr>";
+                << html_interval(f.attributable_conditional) << "</td></tr>";
     out << "</table>\n";
     write_strata(out, s);
     write_cut_sets(out, campaign, s);
@@ -307,9 +304,9 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
                "<th>McNemar exact p</th></tr>";
         for (const auto& p : s.comparisons)
             out << "<tr><td>" << config_id(p.a) << "</td><td>" << config_id(p.b) << "</td><td class=n>"
-                << num(p.stop_distance_difference_m.mean) << " <span class=dim>[" << num(p.stop_distance_difference_m.low)
-                << ", " << num(p.stop_distance_difference_m.high) << "]</span></td><td class=n>" << p.only_a_overruns
-                << "</td><td class=n>" << p.only_b_overruns << "</td><td class=n>" << num(p.mcnemar_p) << "</td></tr>";
+                << html_number(p.stop_distance_difference_m.mean) << " <span class=dim>[" << html_number(p.stop_distance_difference_m.low)
+                << ", " << html_number(p.stop_distance_difference_m.high) << "]</span></td><td class=n>" << p.only_a_overruns
+                << "</td><td class=n>" << p.only_b_overruns << "</td><td class=n>" << html_number(p.mcnemar_p) << "</td></tr>";
         out << "</table>\n";
     }
 }
@@ -339,7 +336,7 @@ void write_plots(std::ostream& out, const Campaign& campaign, const CampaignStat
     std::vector<Band> bands;
     for (const auto& c : s.configurations) {
         Series curve{config_id(c.configuration), {}, {}};
-        Band band{{}, {}, {}, config_id(c.configuration) + " " + num(campaign.confidence * 100, 3) + " % band"};
+        Band band{{}, {}, {}, config_id(c.configuration) + " " + html_number(campaign.confidence * 100, 3) + " % band"};
         for (const auto& p : c.exceedance) {
             curve.x.push_back(p.distance_m);
             curve.y.push_back(p.exceedance.probability);
@@ -407,13 +404,13 @@ void write_worst_runs(std::ostream& out, const Campaign& campaign, const std::ve
         for (std::size_t f = 0; f < record.faults.size(); ++f)
             if (record.faults[f].present)
                 faults += (faults.empty() ? "" : ", ") + campaign.faults[f].name + " @ " +
-                          num(record.faults[f].onset_s) + " s";
+                          html_number(record.faults[f].onset_s) + " s";
         out << "<h3>Run " << w.row->run << ", " << config_id(configuration)
             << (campaign.mode == CampaignMode::stratified ? ", stratum " + stratum : "") << ": "
-            << (w.row->censored ? "≥ " : "") << num(w.row->stop_distance_m) << " m, " << status_name(w.row->status)
+            << (w.row->censored ? "≥ " : "") << html_number(w.row->stop_distance_m) << " m, " << status_name(w.row->status)
             << "</h3>\n<p>Fault-free twin: "
             << (std::isnan(w.row->twin_stop_distance_m) ? std::string("not needed")
-                                                        : num(w.row->twin_stop_distance_m) + " m")
+                                                        : html_number(w.row->twin_stop_distance_m) + " m")
             << (w.row->attribution == Attribution::none ? "" : "; attributable " + std::string(attribution_name(w.row->attribution)))
             << ". Faults: "
             << (faults.empty() ? "none" : xml_escape(faults)) << ". Replay: <code>" << xml_escape(command)
@@ -432,9 +429,9 @@ void write_provenance(std::ostream& out, const Provenance& p) {
         << xml_escape(p.git_commit) << ")</td></tr><tr><th>compiler</th><td>" << xml_escape(p.compiler)
         << "</td></tr><tr><th>host</th><td>" << xml_escape(p.host) << "</td></tr><tr><th>started</th><td>"
         << xml_escape(p.started_utc) << "</td></tr><tr><th>threads</th><td>" << p.threads
-        << "</td></tr><tr><th>wall time</th><td>" << num(p.wall_time_s) << " s"
+        << "</td></tr><tr><th>wall time</th><td>" << html_number(p.wall_time_s) << " s"
         << (p.shards > 0 ? " (the merge of " + std::to_string(p.shards) + " shards; the shards took " +
-                               (p.shards_wall_time_s ? num(*p.shards_wall_time_s) + " s together)" : "an unrecorded time)")
+                               (p.shards_wall_time_s ? html_number(*p.shards_wall_time_s) + " s together)" : "an unrecorded time)")
                          : "")
         << "</td></tr>"
         << (p.stopped_early ? "<tr><th>stopping rule</th><td>ended the campaign early</td></tr>" : "") << "</table>\n";
