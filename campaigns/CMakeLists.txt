@@ -13,6 +13,7 @@ add_library(isbs_campaigns
   engine.cpp
   landing_batch.cpp
   latin_hypercube.cpp
+  memory_budget.cpp
   metric.cpp
   outcomes.cpp
   pick_freeze.cpp

@@ -10,6 +10,7 @@
 
 #include "atomic_file.h"
 #include "input_error.h"
+#include "memory_budget.h"
 #include "record_layout.h"
 #include "run_record.h"
 
@@ -30,12 +31,6 @@ void prepare_output_folder(const std::string& folder) {
 
 namespace {
 
-std::string gigabytes(double bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
-    return text;
-}
-
 /// The folder itself, or the nearest parent that exists (where it will be created).
 std::string existing_ancestor(const std::string& folder) {
     std::filesystem::path path = std::filesystem::absolute(folder);
@@ -54,18 +49,15 @@ void check_campaign_fits(const std::string& folder, std::size_t slots, std::size
     if (::statvfs(existing_ancestor(folder).c_str(), &disk) == 0) {
         const double free_bytes = static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize);
         if (checkpoint_bytes - static_cast<double>(existing_bytes) > free_bytes)
-            throw InputError({folder, 0, "--out"}, "the campaign's records need " + gigabytes(checkpoint_bytes) +
-                                                       " and only " + gigabytes(free_bytes) +
+            throw InputError({folder, 0, "--out"}, "the campaign's records need " + gigabytes_text(checkpoint_bytes) +
+                                                       " and only " + gigabytes_text(free_bytes) +
                                                        " are free there (fewer runs, or shards on several disks)");
     }
     // The statistics hold every run's row (and sort copies of its values): about this much a record.
     constexpr double kStatisticsBytesPerRecord = 256;
-    const double memory_bytes = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
-    const double needed = static_cast<double>(slots) * kStatisticsBytesPerRecord;
-    if (statistics && memory_bytes > 0 && needed > memory_bytes)
-        throw InputError({folder, 0, "runs"}, "the statistics of " + std::to_string(slots) + " records need about " +
-                                                  gigabytes(needed) + " of memory and this machine has " +
-                                                  gigabytes(memory_bytes) + " (fewer runs per campaign)");
+    if (statistics)
+        check_fits_in_memory({folder, 0, "runs"}, "the statistics of " + std::to_string(slots) + " records",
+                             static_cast<double>(slots) * kStatisticsBytesPerRecord, "fewer runs per campaign");
 }
 
 std::unique_ptr<Checkpoint> open_campaign_checkpoint(const Campaign& campaign, const std::string& out, bool resume,

@@ -16,6 +16,7 @@ struct BatchJob {
     std::span<const RunSpec> runs;
     std::span<RunOutcome> outcomes;
     double period_s;
+    const std::atomic<bool>* interrupt;
     std::atomic<long> next{0};
 };
 
@@ -25,6 +26,7 @@ public:
     BatchQueue(BatchJob& job, int width) : job_(job), lanes_(static_cast<std::size_t>(width)) {}
 
     bool next(int lane, QueuedLanding& landing) override {
+        if (job_.interrupt && job_.interrupt->load()) return false;
         const long index = job_.next.fetch_add(1);
         if (index >= static_cast<long>(job_.runs.size())) return false;
         Lane& slot = lanes_[static_cast<std::size_t>(lane)];
@@ -72,7 +74,7 @@ void run_on_threads(int threads, const std::function<void()>& body, const std::f
 
 void run_landing_batch(std::span<const RunSpec> runs, const ControllerDesign& design, const IntegratorSettings& settings,
                        const LandingBatchOptions& options, std::span<RunOutcome> outcomes) {
-    BatchJob job{runs, outcomes, design.nominal.controller.period_s};
+    BatchJob job{runs, outcomes, design.nominal.controller.period_s, options.interrupt};
     const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
     run_on_threads(
         options.threads,
@@ -81,6 +83,7 @@ void run_landing_batch(std::span<const RunSpec> runs, const ControllerDesign& de
             run_landings(width, design, settings, queue);
         },
         [&] { job.next = std::numeric_limits<long>::max() / 2; });  // the other threads take no new run
+    if (options.interrupt && options.interrupt->load()) throw BatchInterrupted();
 }
 
 }  // namespace isbs

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "memory_budget.h"
 #include "sampler.h"
 
 namespace isbs {
@@ -24,6 +25,22 @@ void subset_run_spec(const Campaign& campaign, std::span<const double> z, Config
 
 double subset_response(const LandingResult& landing) {
     return landing.status == LandingStatus::ok ? landing.stop_distance_m : std::numeric_limits<double>::infinity();
+}
+
+double subset_campaign_memory_bytes(const Campaign& campaign) {
+    const auto n = static_cast<double>(campaign.subset.samples_per_level);
+    const auto d = static_cast<double>(campaign.inputs.size());
+    const auto kept_levels = static_cast<double>(campaign.configurations.size()) * campaign.subset.max_levels;
+    const double per_sample = 2 * (d + 1) * sizeof(double) + sizeof(std::size_t) + sizeof(RunSpec) + sizeof(RunOutcome);
+    return n * per_sample + kept_levels * n * sizeof(double);
+}
+
+void check_subset_campaign_fits(const Campaign& campaign) {
+    check_fits_in_memory({campaign.file, 0, "campaign.samples_per_level"},
+                         "samples_per_level " + std::to_string(campaign.subset.samples_per_level) + " in up to " +
+                             std::to_string(campaign.subset.max_levels) + " levels (max_levels) for " +
+                             std::to_string(campaign.configurations.size()) + " configurations",
+                         subset_campaign_memory_bytes(campaign), "fewer samples_per_level or max_levels");
 }
 
 std::vector<SubsetOutcome> run_subset_campaign(const Campaign& campaign, const LandingBatchOptions& options) {

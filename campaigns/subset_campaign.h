@@ -34,7 +34,18 @@ void subset_run_spec(const Campaign& campaign, std::span<const double> z, Config
 /// The response of a landing: its stop distance when it stopped, else +∞.
 double subset_response(const LandingResult& landing);
 
-/// One subset simulation per campaign configuration, in the campaign's order.
+/// The bytes a subset campaign holds at its peak, its worst case (every run to
+/// max_levels): each configuration keeps every level's N responses (L N doubles),
+/// and one level in flight holds two levels' points and responses (2 N (d + 1)
+/// doubles), its order of responses (N indices) and the batch's runs and outcomes.
+double subset_campaign_memory_bytes(const Campaign& campaign);
+
+/// InputError naming samples_per_level when subset_campaign_memory_bytes exceeds the
+/// memory this process may use (memory_budget.h).
+void check_subset_campaign_fits(const Campaign& campaign);
+
+/// One subset simulation per campaign configuration, in the campaign's order;
+/// BatchInterrupted when options.interrupt stops it.
 std::vector<SubsetOutcome> run_subset_campaign(const Campaign& campaign, const LandingBatchOptions& options);
 
 }  // namespace isbs

@@ -42,6 +42,22 @@ std::atomic<bool> g_interrupted{false};
 
 extern "C" void on_interrupt(int) { g_interrupted.store(true); }
 
+/// SIGINT and SIGTERM set g_interrupted while it lives (the run stops at its next
+/// landing and exits 130); the default handlers again after.
+struct InterruptHandlers {
+    InterruptHandlers() {
+        g_interrupted.store(false);
+        std::signal(SIGINT, on_interrupt);
+        std::signal(SIGTERM, on_interrupt);
+    }
+    ~InterruptHandlers() {
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+    }
+    InterruptHandlers(const InterruptHandlers&) = delete;
+    InterruptHandlers& operator=(const InterruptHandlers&) = delete;
+};
+
 struct RunOptions {
     std::string file;
     std::string out;
@@ -68,13 +84,27 @@ int run_subset(const Campaign& campaign, const RunOptions& options, int threads)
         throw InputError({campaign.file, 0, refused},
                          "not for mode = \"subset\": a subset simulation runs in one process from its start (no "
                          "checkpoint, shards or ranks)");
+    check_subset_campaign_fits(campaign);
     const std::string out = !options.out.empty() ? options.out : "out/" + campaign.name;
-    prepare_output_folder(out);
-    std::cerr << subset_plan_line(campaign) << "\n";
+    const bool folder_existed = std::filesystem::exists(out);
+    std::vector<SubsetOutcome> outcomes;
     const std::string started_utc = utc_now();
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<SubsetOutcome> outcomes =
-        run_subset_campaign(campaign, {.threads = threads, .lane_width = options.lanes});
+    {
+        const InterruptHandlers handlers;
+        prepare_output_folder(out);
+        std::cerr << subset_plan_line(campaign) << "\n";
+        try {
+            outcomes = run_subset_campaign(campaign, {.threads = threads, .lane_width = options.lanes,
+                                                      .interrupt = &g_interrupted});
+        } catch (const BatchInterrupted&) {
+            std::error_code ignored;
+            if (!folder_existed) std::filesystem::remove(out, ignored);  // removes it only while still empty
+            std::cerr << "\nisbs: interrupted; a subset campaign keeps no checkpoint (each level grows from the "
+                         "last): run it again with isbs run " << options.file << "\n";
+            return 130;
+        }
+    }
     const double wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Provenance provenance =
         make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, threads, started_utc, wall_time_s, false);
@@ -134,18 +164,13 @@ int run_run(const RunOptions& options) {
     engine.stop_after_block = stopping_rule(campaign, *checkpoint);
 
     const std::string started_utc = utc_now();
-    g_interrupted.store(false);
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
+    const EngineResult result = [&] {
+        const InterruptHandlers handlers;
 #ifdef ISBS_WITH_MPI
-    const EngineResult result =
-        distributed ? run_campaign_mpi(campaign, checkpoint.get(), threads, options.lanes, &g_interrupted)
-                    : run_campaign(campaign, *checkpoint, engine);
-#else
-    const EngineResult result = run_campaign(campaign, *checkpoint, engine);
+        if (distributed) return run_campaign_mpi(campaign, checkpoint.get(), threads, options.lanes, &g_interrupted);
 #endif
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+        return run_campaign(campaign, *checkpoint, engine);
+    }();
     if (result.interrupted) {
         std::cerr << "\nisbs: interrupted; finished runs are kept in " << checkpoint_path
                   << "; continue with: isbs run " << options.file << (shard ? " --shard " + options.shard : "")

@@ -40,6 +40,7 @@ add_executable(isbs_tests
   test_sobol_indices.cpp
   test_stop_distance_bound.cpp
   test_subset_campaign.cpp
+  test_subset_limits.cpp
   test_subset_simulation.cpp
   test_sizing.cpp
   test_svg_plot.cpp)

@@ -1,0 +1,53 @@
+#include "memory_budget.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+namespace isbs {
+
+namespace {
+
+/// The cgroup v2 limit of this process's group ("max" or absent: none).
+double cgroup_memory_limit_bytes() {
+    std::ifstream file("/sys/fs/cgroup/memory.max");
+    double limit = 0;
+    return file >> limit ? limit : 0.0;
+}
+
+}  // namespace
+
+double available_memory_bytes() {
+    double available = 0;
+    const auto least = [&](double bytes) {
+        if (bytes > 0) available = available > 0 ? std::min(available, bytes) : bytes;
+    };
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page_bytes = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page_bytes > 0) least(static_cast<double>(pages) * static_cast<double>(page_bytes));
+    rlimit address_space{};
+    if (::getrlimit(RLIMIT_AS, &address_space) == 0 && address_space.rlim_cur != RLIM_INFINITY)
+        least(static_cast<double>(address_space.rlim_cur));
+    least(cgroup_memory_limit_bytes());
+    return available;
+}
+
+std::string gigabytes_text(double bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
+    return text;
+}
+
+void check_fits_in_memory(const InputLocation& where, const std::string& what, double needed_bytes,
+                          const std::string& remedy) {
+    const double memory_bytes = available_memory_bytes();
+    if (memory_bytes > 0 && needed_bytes > memory_bytes)
+        throw InputError(where, what + " need about " + gigabytes_text(needed_bytes) +
+                                    " of memory and this process may use " + gigabytes_text(memory_bytes) + " (" +
+                                    remedy + ")");
+}
+
+}  // namespace isbs
