@@ -57,10 +57,17 @@ struct FaultParameterDraw {
 /// Fault combinations are 64-bit masks (bit i: campaign fault i).
 inline constexpr std::size_t kMaxCampaignFaults = 64;
 
+/// The smallest non-zero fault probability per landing a campaign takes: twenty orders
+/// below the rarest rates a safety assessment uses (1e-9 per flight hour for a
+/// catastrophic condition, about 1e-12 for its rarest parts), and far enough above the
+/// subnormal doubles (< 2.2e-308) that a product of ten such probabilities, and a
+/// cut set's contribution w k/n, stay normal numbers with their full precision.
+inline constexpr double kMinFaultProbability = 1e-30;
+
 struct CampaignFault {
     FaultKind kind;
     std::string name;                ///< id, or id#n for the n-th entry of the same id (n ≥ 2)
-    double probability;              ///< per landing
+    double probability;              ///< per landing: 0 or in [kMinFaultProbability, 1]
     Distribution onset_s;            ///< fixed 0 when not given
     std::vector<FaultParameterDraw> parameters;
     Distribution mode;               ///< sensor faults: categorical over mode names (fixed mode: one name)

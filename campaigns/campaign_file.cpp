@@ -402,6 +402,12 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
     if (!(fault.probability >= 0 && fault.probability <= 1))
         throw InputError(at(context, probability, prefix + ".probability"),
                          "a probability per landing must lie in [0, 1]");
+    if (fault.probability > 0 && fault.probability < kMinFaultProbability)
+        throw InputError(at(context, probability, prefix + ".probability"),
+                         "a probability per landing must be 0 or lie in [1e-30, 1]: " +
+                             significant_text(fault.probability, 6) +
+                             " is below any rate a safety assessment states, and products of such probabilities "
+                             "leave the range of doubles");
 
     fault.onset_s = fixed_distribution(0.0);
     if (const toml::node* node = t.get("onset_s")) {

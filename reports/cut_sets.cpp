@@ -1,6 +1,7 @@
 #include "cut_sets.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace isbs {
 
@@ -44,11 +45,23 @@ FailureCutSets failure_cut_sets(const Campaign& campaign, const std::vector<Stra
         result.estimate += c.contribution;
         result.cut_set_count += c.events > 0 ? 1 : 0;
     }
+    // The shares from the contributions scaled by 2^-e, 2^e the largest cut set's weight:
+    // exact scaling, so the same bits as Σ contribution / estimate, and still a share
+    // where a contribution w k/n falls below the smallest double (it would be 0/0).
+    double largest_weight = 0.0;
+    for (const CutSet& c : result.combinations)
+        if (c.events > 0) largest_weight = std::max(largest_weight, c.weight);
+    int exponent = 0;
+    std::frexp(largest_weight, &exponent);
+    const auto scaled_contribution = [&](const CutSet& c) { return std::ldexp(c.weight, -exponent) * c.conditional.probability; };
+    double scaled_estimate = 0.0;
+    for (const CutSet& c : result.combinations)
+        if (c.events > 0) scaled_estimate += scaled_contribution(c);
     double cumulative = 0.0;
     for (CutSet& c : result.combinations) {
         if (c.events == 0) break;
-        cumulative += c.contribution;
-        c.cumulative_share = cumulative / result.estimate;
+        cumulative += scaled_contribution(c);
+        c.cumulative_share = cumulative / scaled_estimate;
         for (const CutSet& other : result.combinations) {
             if (other.events == 0) break;
             const bool proper_subset = other.mask != c.mask && (other.mask & c.mask) == other.mask;

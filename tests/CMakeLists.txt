@@ -27,6 +27,7 @@ add_executable(isbs_tests
   test_hydraulics.cpp
   test_integrator.cpp
   test_lanes.cpp
+  test_output_values.cpp
   test_intervals.cpp
   test_parameters.cpp
   test_quantiles.cpp
