@@ -9,7 +9,7 @@
 #include "campaign_file.h"
 #include "checkpoint.h"
 #include "engine.h"
-#include "record_layout.h"
+#include "record_codec.h"
 
 using namespace isbs;
 
@@ -17,13 +17,11 @@ namespace {
 
 void BM_SmokeCampaign(benchmark::State& state) {
     const Campaign campaign = load_campaign(std::string(ISBS_SOURCE_DIR) + "/campaigns/smoke.toml");
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::size_t slots = RecordLayout(campaign).slots();
     const auto path = std::filesystem::temp_directory_path() / "isbs-bench-checkpoint.bin";
     EngineOptions options;
     options.threads = static_cast<int>(state.range(0));
     for (auto _ : state) {
-        Checkpoint checkpoint(path.string(), campaign.file_hash, codec.length(), slots, false);
+        Checkpoint checkpoint(path.string(), RecordCodec(campaign), false);
         benchmark::DoNotOptimize(run_campaign(campaign, checkpoint, options));
     }
     std::filesystem::remove(path);

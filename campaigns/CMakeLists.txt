@@ -16,6 +16,7 @@ add_library(isbs_campaigns
   metric.cpp
   outcomes.cpp
   pick_freeze.cpp
+  record_codec.cpp
   record_layout.cpp
   record_reader.cpp
   run_record.cpp

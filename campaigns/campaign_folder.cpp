@@ -10,8 +10,7 @@
 
 #include "atomic_file.h"
 #include "input_error.h"
-#include "record_layout.h"
-#include "run_record.h"
+#include "record_codec.h"
 
 namespace isbs {
 
@@ -78,14 +77,14 @@ std::unique_ptr<Checkpoint> open_campaign_checkpoint(const Campaign& campaign, c
             return nullptr;
         throw InputError({checkpoint_path, 0, "--resume"}, "no checkpoint to resume from");
     }
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::size_t slots = RecordLayout(campaign).slots();
+    const RecordCodec codec(campaign);
+    const std::size_t slots = codec.layout().slots();
     std::error_code no_file;
     const std::uintmax_t written = resume ? std::filesystem::file_size(checkpoint_path, no_file) : 0;
     check_campaign_fits(out, slots, codec.length(), no_file ? 0 : written, !shard);
     prepare_output_folder(out);
     if (resume) remove_stale_temporaries(out);
-    return std::make_unique<Checkpoint>(checkpoint_path, campaign.file_hash, codec.length(), slots, resume);
+    return std::make_unique<Checkpoint>(checkpoint_path, codec, resume);
 }
 
 }  // namespace isbs

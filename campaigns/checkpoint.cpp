@@ -12,7 +12,8 @@
 namespace isbs {
 namespace {
 
-constexpr char kMagic[8] = {'I', 'S', 'B', 'S', 'C', 'K', 'P', '2'};  // 2: records carry a twin and a checksum
+/// 2: records carry a twin and a checksum; 3: the checksum is sealed to the campaign and the slot.
+constexpr char kMagic[8] = {'I', 'S', 'B', 'S', 'C', 'K', 'P', '3'};
 
 void put_u64(unsigned char* at, std::uint64_t value) {
     for (int i = 0; i < 8; ++i) at[i] = static_cast<unsigned char>(value >> (8 * i));
@@ -46,14 +47,14 @@ void read_all(int fd, void* data, std::size_t bytes, off_t offset) {
 
 }  // namespace
 
-Checkpoint::Checkpoint(std::string path, const std::string& campaign_hash, std::size_t record_length,
-                       std::size_t slots, bool resume)
-    : path_(std::move(path)), record_length_(record_length), slots_(slots) {
+Checkpoint::Checkpoint(std::string path, const RecordCodec& codec, bool resume)
+    : path_(std::move(path)), record_length_(codec.length()), slots_(codec.layout().slots()) {
+    const std::string& campaign_hash = codec.campaign_hash();
     unsigned char header[kHeaderBytes] = {};
     std::memcpy(header, kMagic, sizeof kMagic);
     std::memcpy(header + 8, campaign_hash.data(), std::min<std::size_t>(campaign_hash.size(), 16));
-    put_u64(header + 24, record_length);
-    put_u64(header + 32, slots);
+    put_u64(header + 24, record_length_);
+    put_u64(header + 32, slots_);
 
     if (resume) {
         fd_ = ::open(path_.c_str(), O_RDWR);
@@ -61,7 +62,12 @@ Checkpoint::Checkpoint(std::string path, const std::string& campaign_hash, std::
         unsigned char existing[kHeaderBytes] = {};
         read_all(fd_, existing, kHeaderBytes, 0);
         const char* why = nullptr;
-        if (std::memcmp(existing, kMagic, sizeof kMagic) != 0)
+        const bool older = std::memcmp(existing, kMagic, sizeof kMagic - 1) == 0 && existing[7] >= '1' &&
+                           existing[7] < kMagic[7];
+        if (older)
+            why = "written by an older isbs (its records' checksums are not sealed to their campaign and slot, so "
+                  "they cannot be verified); re-run";
+        else if (std::memcmp(existing, kMagic, sizeof kMagic) != 0)
             why = "not an isbs record file of this version (its header is damaged, or it is something else)";
         else if (std::memcmp(existing + 8, header + 8, 16) != 0)
             why = "its records belong to another campaign (file, seed or settings changed)";

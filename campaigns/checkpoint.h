@@ -4,9 +4,11 @@
 // thread) and read back in index order. A slot that was never finished carries no
 // marker, so an interrupted campaign loses only the runs that were in flight.
 //
-// Layout: a 64-byte header (magic "ISBSCKP2", the campaign hash as 16 hex digits,
+// Layout: a 64-byte header (magic "ISBSCKP3", the campaign hash as 16 hex digits,
 // record length and slot count as little-endian uint64, zero padding), then the
-// slots, each `record_length` native doubles.
+// slots, each `record_length` native doubles sealed to the campaign and the slot
+// (record_codec.h). A file of an older version is refused by name: its records'
+// checksums are not sealed, so it cannot be verified (re-run).
 
 #include <cstdint>
 #include <span>
@@ -14,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "record_codec.h"
 #include "record_store.h"
 
 namespace isbs {
@@ -21,9 +24,9 @@ namespace isbs {
 class Checkpoint final : public RecordStore {
 public:
     /// Creates (resume = false: truncating any old one) or reopens (resume = true:
-    /// the file must exist and match the campaign) the checkpoint at `path`.
-    Checkpoint(std::string path, const std::string& campaign_hash, std::size_t record_length, std::size_t slots,
-               bool resume);
+    /// the file must exist and match the campaign) the checkpoint at `path` of the
+    /// records `codec` encodes (its campaign hash, record length and slot count).
+    Checkpoint(std::string path, const RecordCodec& codec, bool resume);
     ~Checkpoint() override;
     Checkpoint(const Checkpoint&) = delete;
     Checkpoint& operator=(const Checkpoint&) = delete;

@@ -9,8 +9,7 @@ namespace isbs {
 RecordChecker::RecordChecker(const Campaign& campaign)
     : campaign_(campaign),
       strata_(campaign_strata(campaign)),
-      codec_(campaign.inputs.size(), campaign.faults.size()),
-      layout_(campaign) {
+      codec_(campaign) {
     for (const CampaignInput& input : campaign.inputs) {
         if (input.is_runway()) {
             input_ranges_.emplace_back(0.0, static_cast<double>(input.distribution.names.size()) - 1.0);
@@ -50,8 +49,9 @@ bool RecordChecker::read(std::span<const double> slot, const SlotAddress& addres
     const RecordCodec::Slot state = codec_.decode(slot, record, &defect);
     if (state == RecordCodec::Slot::empty) return false;
     if (state == RecordCodec::Slot::finished) defect = misplaced_field(record, address);
-    if (defect.empty() && !codec_.checksum_matches(slot))
-        defect = "checksum: does not match the record's bytes (a changed or flipped value)";
+    if (defect.empty() && !codec_.sealed_for(slot, layout().slot(address.stratum, address.run, address.configuration)))
+        defect = "checksum: not this campaign's record for this slot (it belongs to another campaign or slot, or a "
+                 "value was changed or flipped)";
     if (!defect.empty())
         throw InputError({address.file, 0, ""},
                          "corrupted record (stratum " + strata_[static_cast<std::size_t>(address.stratum)].label +

@@ -1,7 +1,8 @@
 #pragma once
-// Reads a campaign's finished records back: every record is checked (its checksum,
-// and every field against the campaign and the slot it sits in) before anything
-// uses it, so that a corrupted file is named, never counted.
+// Reads a campaign's finished records back: every record is checked (every field
+// against the campaign and the slot it sits in, and its seal: record_codec.h) before
+// anything uses it, so that a corrupted file or a foreign record is named, never
+// counted.
 
 #include <functional>
 #include <span>
@@ -10,8 +11,9 @@
 #include <vector>
 
 #include "campaign.h"
-#include "record_store.h"
+#include "record_codec.h"
 #include "record_layout.h"
+#include "record_store.h"
 #include "run_record.h"
 #include "strata.h"
 
@@ -33,11 +35,11 @@ public:
 
     const std::vector<Stratum>& strata() const { return strata_; }
     const RecordCodec& codec() const { return codec_; }
-    const RecordLayout& layout() const { return layout_; }
+    const RecordLayout& layout() const { return codec_.layout(); }
 
     /// Decodes the slot's doubles into `record`: false when it was never finished;
     /// InputError naming the file, the record and the field when it is corrupt or
-    /// holds a record that does not belong there.
+    /// holds a record that does not belong there (another campaign's or slot's).
     bool read(std::span<const double> slot, const SlotAddress& address, RunRecord& record) const;
 
 private:
@@ -47,7 +49,6 @@ private:
     const Campaign& campaign_;
     std::vector<Stratum> strata_;
     RecordCodec codec_;
-    RecordLayout layout_;
     std::vector<std::pair<double, double>> input_ranges_;  ///< per input: [low, high] (runway: category indices)
 };
 

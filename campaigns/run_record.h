@@ -1,6 +1,6 @@
 #pragma once
-// What a campaign keeps of one run in one configuration, and its fixed-length
-// numeric encoding (the checkpoint's slot). Null values are encoded as NaN.
+// What a campaign keeps of one run in one configuration, and its result fields as
+// doubles (null: NaN); record_codec.h encodes it into the checkpoint's slot.
 
 #include <array>
 #include <optional>
@@ -65,30 +65,5 @@ std::string_view twin_source_name(TwinSource source);
 
 /// The result columns of runs.csv and of the checkpoint, in order.
 std::span<const ResultField> result_fields();
-
-/// Fixed-length encoding of records with `inputs` inputs and `faults` faults: the
-/// fields, a CRC-32C of their bytes, and a marker written last.
-class RecordCodec {
-public:
-    RecordCodec(std::size_t inputs, std::size_t faults);
-
-    std::size_t length() const { return length_; }  ///< doubles per record, checksum and marker included
-    void encode(const RunRecord& record, std::span<double> slot) const;
-
-    enum class Slot { empty, finished, corrupt };
-    /// `empty`: never finished (no marker). `finished`: decoded into `record`.
-    /// `corrupt`: a value no encoder writes; `defect` (when given) names the field and
-    /// the reason. The checksum is checked apart (checksum_matches), after the
-    /// campaign's own checks have had the chance to name a field.
-    Slot decode(std::span<const double> slot, RunRecord& record, std::string* defect = nullptr) const;
-    /// True when a finished slot's checksum matches its fields' bytes.
-    bool checksum_matches(std::span<const double> slot) const;
-
-private:
-    static constexpr std::size_t kPerFault = 6;
-    static constexpr std::size_t kTwinFields = 4;  // source, status, stop distance, integrator steps
-    static constexpr std::size_t kTrailer = 2;     // checksum, marker
-    std::size_t inputs_, faults_, length_;
-};
 
 }  // namespace isbs

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
@@ -62,6 +63,23 @@ ShardManifest read_manifest(const std::string& path) {
     } catch (const nlohmann::json::exception& error) {
         throw InputError({path, 0, ""}, std::string("not an isbs shard manifest: ") + error.what());
     }
+}
+
+ShardManifest read_shard_folder(const std::string& dir) {
+    const std::string manifest = dir + "/shard.json";
+    std::error_code error;
+    if (!std::filesystem::exists(manifest, error) && std::filesystem::exists(dir + "/checkpoint.bin", error))
+        throw InputError({dir, 0, ""}, "an unfinished shard (a checkpoint.bin and no shard.json yet): finish it with "
+                                       "isbs run FILE --shard K/N --out " + dir +
+                                           " --resume (FILE and K/N as it was started), then merge again");
+    return read_manifest(manifest);
+}
+
+std::string shard_rerun_command(const std::string& campaign_file, const ShardManifest& m, const std::string& dir) {
+    std::string folder = dir;
+    while (folder.size() > 1 && folder.back() == '/') folder.pop_back();
+    return "isbs run " + campaign_file + " --shard " + std::to_string(m.shard.index) + "/" +
+           std::to_string(m.shard.count) + " --out " + folder + "-rerun";
 }
 
 void check_shard_cover(const Campaign& campaign, const std::vector<std::pair<std::string, ShardManifest>>& shards) {

@@ -38,6 +38,16 @@ ShardManifest shard_manifest(const Campaign& campaign, ShardSpec shard);
 std::string manifest_json(const ShardManifest& manifest);
 ShardManifest read_manifest(const std::string& path);
 
+/// The manifest of the shard in folder `dir`. A folder with a checkpoint and no
+/// shard.json is an unfinished shard: InputError saying so and that `--resume` finishes
+/// it (a shard writes shard.json last, once its records are complete).
+ShardManifest read_shard_folder(const std::string& dir);
+
+/// The command that re-runs shard `m` of `campaign_file` from its start into a new
+/// folder beside `dir` (what a finished shard with damaged records needs: it has no
+/// checkpoint left, so `--resume` has nothing to do).
+std::string shard_rerun_command(const std::string& campaign_file, const ShardManifest& m, const std::string& dir);
+
 /// Checks that the shards (with the folders they came from) belong to `campaign` and
 /// cover runs [0, campaign.runs) exactly once; InputError naming the foreign,
 /// duplicated or missing ones otherwise.

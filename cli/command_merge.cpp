@@ -29,11 +29,45 @@ struct MergeOptions {
     std::string campaign;
 };
 
+/// Shard `dir`'s records.bin, every record of its runs checked. Its shard.json says the
+/// shard finished, so a records.bin that is missing, damaged, truncated or another
+/// shard's cannot be resumed: InputError naming the file and the record, and giving
+/// the command that re-runs the shard into a new folder.
+std::unique_ptr<Checkpoint> checked_shard_records(const RecordChecker& checker, const Campaign& campaign,
+                                                  const std::string& dir, const ShardManifest& manifest) {
+    const std::string file = dir + "/records.bin";
+    const std::string advice = "; the shard is finished, so --resume has nothing to do: re-run it from its start into "
+                               "a new folder and merge that one instead: " +
+                               shard_rerun_command(campaign.file, manifest, dir);
+    if (!std::filesystem::exists(file))
+        throw InputError({file, 0, ""}, "missing from a finished shard (its shard.json is there)" + advice);
+    try {
+        auto records = std::make_unique<Checkpoint>(file, checker.codec(), true);
+        const RecordLayout& layout = checker.layout();
+        std::vector<double> slot(checker.codec().length());
+        RunRecord scratch;
+        for (int s = 0; s < layout.strata(); ++s)
+            for (long run = layout.runs_within(s, manifest.run_begin); run < layout.runs_within(s, manifest.run_end); ++run)
+                for (int c = 0; c < static_cast<int>(layout.configurations()); ++c) {
+                    records->read(layout.slot(s, run, c), slot);
+                    if (!checker.read(slot, {file, s, run, c}, scratch))
+                        throw InputError({file, 0, ""},
+                                         "damaged: it lacks run " + std::to_string(run) + " of stratum " +
+                                             checker.strata()[static_cast<std::size_t>(s)].label +
+                                             " (no end-of-record marker: the file was truncated or overwritten, or "
+                                             "is another shard's)");
+                }
+        return records;
+    } catch (const InputError& error) {
+        throw InputError(error.where(), error.message() + advice);
+    }
+}
+
 int run_merge(const MergeOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     const std::string started_utc = utc_now();
     std::vector<std::pair<std::string, ShardManifest>> shards;
-    for (const std::string& dir : options.shards) shards.emplace_back(dir, read_manifest(dir + "/shard.json"));
+    for (const std::string& dir : options.shards) shards.emplace_back(dir, read_shard_folder(dir));
     const Campaign campaign = load_campaign(options.campaign.empty() ? shards.front().second.campaign_file
                                                                      : options.campaign);
     require_recorded_runs(campaign, "isbs merge");
@@ -41,33 +75,16 @@ int run_merge(const MergeOptions& options) {
 
     const RecordChecker checker(campaign);
     const RecordCodec& codec = checker.codec();
-    const std::vector<Stratum>& all_strata = checker.strata();
-    const auto strata = static_cast<int>(all_strata.size());
+    const auto strata = static_cast<int>(checker.strata().size());
     const std::size_t configurations = campaign.configurations.size();
     const RecordLayout& layout = checker.layout();
-    const std::size_t slots = layout.slots();
-    // Every shard's every record is checked (and a shard that lacks one named) before
-    // anything is written.
+    // Every shard's every record is checked before anything is written.
     std::vector<std::unique_ptr<Checkpoint>> sources;
-    RunRecord scratch;
-    for (const auto& [dir, manifest] : shards) {
-        const std::string file = dir + "/records.bin";
-        sources.push_back(std::make_unique<Checkpoint>(file, campaign.file_hash, codec.length(), slots, true));
-        std::vector<double> slot(codec.length());
-        for (int s = 0; s < strata; ++s)
-            for (long run = layout.runs_within(s, manifest.run_begin); run < layout.runs_within(s, manifest.run_end); ++run)
-                for (std::size_t c = 0; c < configurations; ++c) {
-                    sources.back()->read(layout.slot(s, run, static_cast<int>(c)), slot);
-                    if (!checker.read(slot, {file, s, run, static_cast<int>(c)}, scratch))
-                        throw InputError({file, 0, ""}, "an unfinished shard: it lacks run " + std::to_string(run) +
-                                                            " of stratum " + all_strata[static_cast<std::size_t>(s)].label +
-                                                            " (finish it with isbs run --shard … --resume)");
-                }
-    }
+    for (const auto& [dir, manifest] : shards) sources.push_back(checked_shard_records(checker, campaign, dir, manifest));
     prepare_output_folder(options.out);
     const std::string records_path = options.out + "/records.bin";
     try {
-        Checkpoint merged(records_path + ".partial", campaign.file_hash, codec.length(), slots, false);
+        Checkpoint merged(records_path + ".partial", codec, false);
         for (std::size_t k = 0; k < shards.size(); ++k) {
             const ShardManifest& manifest = shards[k].second;
             std::vector<double> block;
@@ -85,7 +102,7 @@ int run_merge(const MergeOptions& options) {
         throw;
     }
     sync_rename(records_path + ".partial", records_path);
-    const Checkpoint records(records_path, campaign.file_hash, codec.length(), slots, true);
+    const Checkpoint records(records_path, codec, true);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     Provenance provenance = make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, 0, started_utc, wall_s, false);
     provenance.shards = static_cast<int>(shards.size());

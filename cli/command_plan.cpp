@@ -57,7 +57,6 @@ WallTimeEstimate estimate_wall_time(const Campaign& campaign, int threads) {
     const auto strata_count = static_cast<long>(campaign_strata(campaign).size());
     sample.runs = std::min(std::max(kSampleRuns, (kSampleLandings + strata_count - 1) / strata_count), campaign.runs);
     apply_allocation(sample);
-    const RecordLayout layout(sample);
     const auto path = std::filesystem::temp_directory_path() /
                       ("isbs-plan-" + std::to_string(::getpid()) + ".bin");
     WallTimeEstimate estimate;
@@ -67,8 +66,7 @@ WallTimeEstimate estimate_wall_time(const Campaign& campaign, int threads) {
     for (const Configuration c : campaign.configurations) sources.push_back(source_strata(campaign, strata, c));
     std::vector<double> steps(strata.size() * campaign.configurations.size(), 0.0);
     try {
-        Checkpoint checkpoint(path.string(), sample.file_hash, RecordCodec(sample.inputs.size(), sample.faults.size()).length(),
-                              layout.slots(), false);
+        Checkpoint checkpoint(path.string(), RecordCodec(sample), false);
         EngineOptions options;
         options.threads = threads;
         const EngineResult result = run_campaign(sample, checkpoint, options);

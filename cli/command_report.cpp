@@ -12,8 +12,7 @@
 #include "commands.h"
 #include "html_report.h"
 #include "input_error.h"
-#include "record_layout.h"
-#include "run_record.h"
+#include "record_codec.h"
 
 namespace isbs::cli {
 namespace {
@@ -38,9 +37,7 @@ int run_report(const ReportOptions& options) {
     require_recorded_runs(campaign, "isbs report");
     const long runs_done = summary["campaign"]["runs_done"].get<long>();
 
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const Checkpoint records(options.dir + "/records.bin", campaign.file_hash, codec.length(),
-                             RecordLayout(campaign).slots(), true);
+    const Checkpoint records(options.dir + "/records.bin", RecordCodec(campaign), true);
     const CampaignStatistics statistics = campaign_statistics(campaign, records, runs_done);
 
     const auto& p = summary["provenance"];

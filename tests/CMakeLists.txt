@@ -23,6 +23,7 @@ add_executable(isbs_tests
   test_energy_balance.cpp
   test_fault_specs.cpp
   test_fixed_inverse.cpp
+  test_foreign_records.cpp
   test_faults.cpp
   test_hydraulics.cpp
   test_integrator.cpp

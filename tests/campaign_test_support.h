@@ -6,9 +6,10 @@
 
 #include "campaign_file.h"
 #include "campaign_statistics.h"
+#include "checkpoint.h"
 #include "cli_runner.h"
 #include "engine.h"
-#include "record_layout.h"
+#include "record_codec.h"
 #include "runs_csv.h"
 
 namespace isbs::test {
@@ -28,9 +29,7 @@ inline CampaignRun run_in_process(const Campaign& campaign, int threads, const s
                                   bool resume = false, const std::atomic<bool>* interrupt = nullptr,
                                   std::function<void(const EngineProgress&)> progress = nullptr) {
     const std::string path = checkpoint_path.empty() ? make_temp_dir() + "/checkpoint.bin" : checkpoint_path;
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    const std::size_t slots = RecordLayout(campaign).slots();
-    Checkpoint checkpoint(path, campaign.file_hash, codec.length(), slots, resume);
+    Checkpoint checkpoint(path, RecordCodec(campaign), resume);
     EngineOptions options;
     options.threads = threads;
     options.interrupt = interrupt;

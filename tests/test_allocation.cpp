@@ -175,8 +175,7 @@ TEST_CASE("structural zeros: inert strata are not simulated and equal what simul
         const CampaignPlan plan = plan_campaign(c);
         const auto run = [&](bool reuse, int threads) {
             const std::string path = isbs::test::make_temp_dir() + "/checkpoint.bin";
-            Checkpoint checkpoint(path, c.file_hash, RecordCodec(c.inputs.size(), c.faults.size()).length(),
-                                  RecordLayout(c).slots(), false);
+            Checkpoint checkpoint(path, RecordCodec(c), false);
             EngineOptions options;
             options.threads = threads;
             options.reuse_inert = reuse;

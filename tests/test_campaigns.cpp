@@ -337,8 +337,7 @@ TEST_CASE("records read range by range equal one pass, twins included, and talli
     // range need no-fault twins from before it.
     const Campaign campaign = load_campaign(test_campaign("target-allocation.toml"));
     const std::string path = isbs::test::make_temp_dir() + "/checkpoint.bin";
-    const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
-    Checkpoint checkpoint(path, campaign.file_hash, codec.length(), RecordLayout(campaign).slots(), false);
+    Checkpoint checkpoint(path, RecordCodec(campaign), false);
     EngineOptions options;
     options.threads = 2;
     REQUIRE(run_campaign(campaign, checkpoint, options).runs_done == campaign.runs);

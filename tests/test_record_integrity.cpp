@@ -52,7 +52,7 @@ struct Layout {
 Layout layout_of(const Campaign& campaign) {
     const std::size_t status = 4 + campaign.inputs.size() + 6 * campaign.faults.size();
     // run, stratum, configuration, weight, inputs, faults; then status, stopped, stop_time_s, stop_distance_m
-    return {RecordCodec(campaign.inputs.size(), campaign.faults.size()).length(), 0, 1, 3, status, status + 3};
+    return {RecordCodec(campaign).length(), 0, 1, 3, status, status + 3};
 }
 
 }  // namespace
@@ -85,7 +85,7 @@ TEST_CASE("merge names a corrupted shard record, field by field, and writes noth
         {"runway index 7", [&](auto& f) { overwrite(f, l.length, record, 4 + 2, 7); },
          "runway: outside what the campaign draws"},
         {"a truncated file", [&](auto& f) { std::filesystem::resize_file(f, kHeaderBytes + 70 * l.length * 8); },
-         "an unfinished shard: it lacks run"},
+         "damaged: it lacks run"},
         {"a damaged header", [&](auto& f) { std::fstream(f, std::ios::in | std::ios::out | std::ios::binary) << "XSBS"; },
          "not an isbs record file"},
     };

@@ -133,9 +133,9 @@ TEST_CASE("a block run into memory holds the bits the checkpoint holds at its sl
     // What an MPI worker sends: the engine's records of units [begin, end) in a BlockRecords.
     const isbs::Campaign campaign = isbs::load_campaign(test_campaign("target-allocation.toml"));
     const isbs::RecordLayout layout(campaign);
-    const isbs::RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
+    const isbs::RecordCodec codec(campaign);
     const std::string path = isbs::test::make_temp_dir() + "/checkpoint.bin";
-    isbs::Checkpoint whole(path, campaign.file_hash, codec.length(), layout.slots(), false);
+    isbs::Checkpoint whole(path, codec, false);
     isbs::EngineOptions options;
     options.threads = 2;
     REQUIRE(isbs::run_campaign(campaign, whole, options).runs_done == campaign.runs);
