@@ -74,18 +74,24 @@ std::string stratified_with_seed_4(const std::string& dir) {
 /// Slot 103 of the audit's reproduction, and the same slot of the campaign with seed 4.
 constexpr std::size_t kSlot = 103;
 
+/// Runs stratified.toml as one shard into `dir`/own and the same file with seed 4 into
+/// `dir`/other; returns the seed-4 record of slot kSlot (not own's: the seeds differ there).
+std::string foreign_record(const std::string& dir) {
+    REQUIRE(run_isbs("run " + test_campaign("stratified.toml") + " --shard 1/1 --out own", dir).exit_code == 0);
+    REQUIRE(run_isbs("run " + stratified_with_seed_4(dir) + " --shard 1/1 --out other", dir).exit_code == 0);
+    const std::string foreign = read_slot(dir + "/other/records.bin", kSlot);
+    REQUIRE(foreign.size() == 400);
+    REQUIRE(foreign != read_slot(dir + "/own/records.bin", kSlot));
+    return foreign;
+}
+
 }  // namespace
 
 TEST_CASE("merge refuses a record of the campaign with another seed copied into the same slot of a shard",
           "[integrity][foreign]") {
     const std::string dir = isbs::test::make_temp_dir();
     const std::string file = test_campaign("stratified.toml");
-    REQUIRE(run_isbs("run " + file + " --shard 1/1 --out own", dir).exit_code == 0);
-    REQUIRE(run_isbs("run " + stratified_with_seed_4(dir) + " --shard 1/1 --out other", dir).exit_code == 0);
-    const std::string foreign = read_slot(dir + "/other/records.bin", kSlot);
-    REQUIRE(foreign.size() == 400);
-    REQUIRE(foreign != read_slot(dir + "/own/records.bin", kSlot));
-    write_slot(dir + "/own/records.bin", kSlot, foreign);
+    write_slot(dir + "/own/records.bin", kSlot, foreign_record(dir));
 
     const auto merge = run_isbs("merge own --out m", dir);
     CHECK(merge.exit_code == 2);
@@ -99,11 +105,10 @@ TEST_CASE("run --resume refuses a record of the campaign with another seed copie
           "[integrity][foreign][resume]") {
     const std::string dir = isbs::test::make_temp_dir();
     const std::string file = test_campaign("stratified.toml");
-    REQUIRE(run_isbs("run " + file + " --shard 1/1 --out own", dir).exit_code == 0);
-    REQUIRE(run_isbs("run " + stratified_with_seed_4(dir) + " --shard 1/1 --out other", dir).exit_code == 0);
+    const std::string foreign = foreign_record(dir);
     std::filesystem::create_directories(dir + "/again");
     std::filesystem::copy(dir + "/own/records.bin", dir + "/again/checkpoint.bin");
-    write_slot(dir + "/again/checkpoint.bin", kSlot, read_slot(dir + "/other/records.bin", kSlot));
+    write_slot(dir + "/again/checkpoint.bin", kSlot, foreign);
 
     const auto resume = run_isbs("run " + file + " --out again --resume", dir);
     CHECK(resume.exit_code == 2);
