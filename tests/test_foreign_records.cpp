@@ -118,6 +118,22 @@ TEST_CASE("run --resume refuses a record of the campaign with another seed copie
     CHECK_FALSE(std::filesystem::exists(dir + "/again/summary.json"));
 }
 
+TEST_CASE("merge refuses the campaign with another seed's whole records.bin under this campaign's header",
+          "[integrity][foreign]") {
+    // The header's campaign hash is no longer the only thing that binds records to a campaign.
+    const std::string dir = isbs::test::make_temp_dir();
+    foreign_record(dir);
+    std::string records = read_text(dir + "/own/records.bin");
+    records.replace(kHeaderBytes, std::string::npos, read_text(dir + "/other/records.bin").substr(kHeaderBytes));
+    std::ofstream(dir + "/own/records.bin", std::ios::binary) << records;
+
+    const auto merge = run_isbs("merge own --out m", dir);
+    CHECK(merge.exit_code == 2);
+    CHECK_THAT(merge.err, Catch::Contains("own/records.bin") &&
+                              Catch::Contains(record_name(load_campaign(test_campaign("stratified.toml")), 0)) &&
+                              Catch::Contains("another campaign or slot"));
+}
+
 TEST_CASE("merge refuses a record moved to another slot of its own file", "[integrity][foreign]") {
     const std::string dir = isbs::test::make_temp_dir();
     const std::string file = test_campaign("stratified.toml");
