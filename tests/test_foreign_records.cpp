@@ -15,6 +15,8 @@
 #include "campaign_file.h"
 #include "campaign_test_support.h"
 #include "configurations.h"
+#include "engine.h"
+#include "record_codec.h"
 #include "record_layout.h"
 #include "strata.h"
 
@@ -86,6 +88,19 @@ std::string foreign_record(const std::string& dir) {
 }
 
 }  // namespace
+
+TEST_CASE("a record's seal holds for its campaign at its slot only", "[integrity][foreign]") {
+    // What the CLI cases cannot reach alone: a record moved is also refused by its fields.
+    const Campaign own = load_campaign(test_campaign("stratified.toml"));
+    const RecordCodec codec(own);
+    const auto [stratum, run] = codec.layout().item_position(kSlot / codec.layout().configurations());
+    const auto configuration = static_cast<int>(kSlot % codec.layout().configurations());
+    std::vector<double> slot(codec.length());
+    codec.encode(replay_run(own, stratum, run, configuration), slot);
+    CHECK(codec.sealed_for(slot, kSlot));
+    CHECK_FALSE(codec.sealed_for(slot, kSlot - 2));
+    CHECK_FALSE(RecordCodec(load_campaign(stratified_with_seed_4(isbs::test::make_temp_dir()))).sealed_for(slot, kSlot));
+}
 
 TEST_CASE("merge refuses a record of the campaign with another seed copied into the same slot of a shard",
           "[integrity][foreign]") {
