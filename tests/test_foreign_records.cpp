@@ -87,6 +87,15 @@ std::string foreign_record(const std::string& dir) {
     return foreign;
 }
 
+/// Checks that `run` exited 2 naming `file` and the record at `slot` of stratified.toml
+/// as another campaign's or slot's.
+void check_refused_as_foreign(const isbs::test::CliRun& run, const std::string& file, std::size_t slot) {
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, Catch::Contains(file) &&
+                            Catch::Contains(record_name(load_campaign(test_campaign("stratified.toml")), slot)) &&
+                            Catch::Contains("another campaign or slot"));
+}
+
 }  // namespace
 
 TEST_CASE("a record's seal holds for its campaign at its slot only", "[integrity][foreign]") {
@@ -105,14 +114,9 @@ TEST_CASE("a record's seal holds for its campaign at its slot only", "[integrity
 TEST_CASE("merge refuses a record of the campaign with another seed copied into the same slot of a shard",
           "[integrity][foreign]") {
     const std::string dir = isbs::test::make_temp_dir();
-    const std::string file = test_campaign("stratified.toml");
     write_slot(dir + "/own/records.bin", kSlot, foreign_record(dir));
 
-    const auto merge = run_isbs("merge own --out m", dir);
-    CHECK(merge.exit_code == 2);
-    CHECK_THAT(merge.err, Catch::Contains("own/records.bin") &&
-                              Catch::Contains(record_name(load_campaign(file), kSlot)) &&
-                              Catch::Contains("another campaign or slot"));
+    check_refused_as_foreign(run_isbs("merge own --out m", dir), "own/records.bin", kSlot);
     CHECK_FALSE(std::filesystem::exists(dir + "/m"));
 }
 
@@ -125,11 +129,7 @@ TEST_CASE("run --resume refuses a record of the campaign with another seed copie
     std::filesystem::copy(dir + "/own/records.bin", dir + "/again/checkpoint.bin");
     write_slot(dir + "/again/checkpoint.bin", kSlot, foreign);
 
-    const auto resume = run_isbs("run " + file + " --out again --resume", dir);
-    CHECK(resume.exit_code == 2);
-    CHECK_THAT(resume.err, Catch::Contains("again/checkpoint.bin") &&
-                               Catch::Contains(record_name(load_campaign(file), kSlot)) &&
-                               Catch::Contains("another campaign or slot"));
+    check_refused_as_foreign(run_isbs("run " + file + " --out again --resume", dir), "again/checkpoint.bin", kSlot);
     CHECK_FALSE(std::filesystem::exists(dir + "/again/summary.json"));
 }
 
@@ -142,11 +142,7 @@ TEST_CASE("merge refuses the campaign with another seed's whole records.bin unde
     records.replace(kHeaderBytes, std::string::npos, read_text(dir + "/other/records.bin").substr(kHeaderBytes));
     std::ofstream(dir + "/own/records.bin", std::ios::binary) << records;
 
-    const auto merge = run_isbs("merge own --out m", dir);
-    CHECK(merge.exit_code == 2);
-    CHECK_THAT(merge.err, Catch::Contains("own/records.bin") &&
-                              Catch::Contains(record_name(load_campaign(test_campaign("stratified.toml")), 0)) &&
-                              Catch::Contains("another campaign or slot"));
+    check_refused_as_foreign(run_isbs("merge own --out m", dir), "own/records.bin", 0);
 }
 
 TEST_CASE("merge refuses a record moved to another slot of its own file", "[integrity][foreign]") {
