@@ -8,10 +8,7 @@
 
 namespace isbs::cli {
 
-/// The most threads a command accepts (far above any machine's cores).
-inline constexpr int kMaxThreads = 1024;
-
-/// `--threads N`, a whole number from 1 to kMaxThreads.
+/// `--threads N`, a whole number from 1 to kMaxThreads (thread_limit.h).
 void add_threads_option(CLI::App& app, int& threads, const std::string& help = "OpenMP threads (default: all cores)");
 
 /// `--lanes W`: landings integrated at once in SIMD lanes, one of the widths this CPU

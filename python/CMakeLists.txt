@@ -6,12 +6,14 @@ find_package(OpenMP REQUIRED)
 set(isbs_package_dir ${CMAKE_CURRENT_BINARY_DIR}/isbs)
 
 pybind11_add_module(isbs_python MODULE
+  arguments.cpp
   campaign.cpp
   catalogues.cpp
   interrupt.cpp
   json_object.cpp
   many_landings.cpp
   module.cpp
+  result_memory.cpp
   run_arguments.cpp
   simulate.cpp
   simulate_many.cpp

@@ -2,8 +2,7 @@
 
 #include <fstream>
 
-#include <pybind11/stl.h>
-
+#include "arguments.h"
 #include "atomic_file.h"
 #include "bindings.h"
 #include "campaign_file.h"
@@ -53,9 +52,12 @@ bool run_into(const Campaign& campaign, const std::string& out, int threads, boo
     return true;
 }
 
-py::object run_campaign_file(const std::string& path, const std::optional<std::string>& out,
-                             const std::optional<int>& threads, bool resume) {
+py::object run_campaign_file(const py::object& path_object, const py::object& out_object,
+                             const py::object& threads, const py::object& resume_flag) {
     const int thread_total = thread_count(threads);
+    const std::string path = path_argument(path_object, "path");
+    const std::optional<std::string> out = optional_path_argument(out_object, "out");
+    const bool resume = flag_argument(resume_flag, "resume");
     const InterruptScope interrupt;
     std::string folder;
     bool finished = false;
@@ -83,10 +85,12 @@ Writes runs.csv, summary.json, report.html, junit.xml, cutsets.csv, fault_trees.
 and records.bin into `out` (None: out/<campaign name>/) and returns summary.json as a
 dict; its 'criteria' say whether each holds (`isbs run` exits 1 when one fails, this
 returns all the same). The outputs are the same bytes as `isbs run` writes, outside
-'provenance'. threads: None for every core. resume: continue an interrupted campaign
-from its checkpoint (a finished folder returns its summary). Ctrl-C stops it with
+'provenance'. path and out: a str or an os.PathLike (pathlib.Path). threads: 1 to
+1024, None for every core. resume: continue an interrupted campaign from its
+checkpoint (a finished folder returns its summary). Ctrl-C stops it with
 KeyboardInterrupt, the finished runs kept. Bad input raises ValueError with the
-command line's message (file, line, key).)doc");
+command line's message (file, line, key), an argument of the wrong type TypeError
+naming it.)doc");
 }
 
 }  // namespace isbs::python

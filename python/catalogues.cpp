@@ -19,7 +19,7 @@ namespace {
 
 py::str text(std::string_view value) { return {value.data(), value.size()}; }
 
-py::dict parameters(const std::string& scenario_name, const std::optional<py::dict>& set) {
+py::dict parameters(const py::object& scenario_name, const py::object& set) {
     const Scenario scenario = load_scenario_arguments(scenario_name, set);
     py::dict table;
     for (const ParameterInfo& info : parameter_table())

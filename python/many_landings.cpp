@@ -104,9 +104,9 @@ std::vector<const ResultField*> require_outputs(std::span<const std::string> nam
     return fields;
 }
 
-void check_rows(const LandingRows& rows) {
+void check_rows(const LandingRows& rows, const std::atomic<bool>* interrupt) {
     Parameters scratch = default_parameters();
-    for (long row = 0; row < rows.rows; ++row)
+    for (long row = 0; row < rows.rows && !interrupt->load(std::memory_order_relaxed); ++row)
         for (std::size_t k = 0; k < rows.keys.size(); ++k)
             set_parameter(scratch, rows.keys[k]->key, rows.at(row, k),
                           InputLocation{"values[" + std::to_string(row) + "]", 0, ""});

@@ -38,8 +38,9 @@ std::vector<const ParameterInfo*> require_keys(std::span<const std::string> keys
 std::vector<const ResultField*> require_outputs(std::span<const std::string> names);
 
 /// Checks every value against its parameter's allowed range; InputError
-/// "values[i]: key: value … out of range: allowed range […] unit" otherwise.
-void check_rows(const LandingRows& rows);
+/// "values[i]: key: value … out of range: allowed range […] unit" otherwise. Stops
+/// at the next row once `interrupt` is set (Ctrl-C; it needs no GIL).
+void check_rows(const LandingRows& rows, const std::atomic<bool>* interrupt);
 
 /// Simulates `spec` once per row with the row's values in its plant, on `threads`
 /// threads in the widest lanes, and writes output k of row i to out[i·K + k] (K =

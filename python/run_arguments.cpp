@@ -1,5 +1,6 @@
 #include "run_arguments.h"
 
+#include "arguments.h"
 #include "parameter_table.h"
 #include "run_options.h"
 #include "text.h"
@@ -8,33 +9,28 @@ namespace isbs::python {
 
 namespace py = pybind11;
 
-namespace {
-
-/// `value` as Python's float() reads it (TypeError, ValueError otherwise).
-double number(py::handle value) { return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>(); }
-
-}  // namespace
-
-Scenario load_scenario_arguments(const std::string& name_or_file, const std::optional<py::dict>& set) {
+Scenario load_scenario_arguments(py::handle name_or_file, py::handle set) {
+    const std::string scenario = text_argument(name_or_file, "scenario");
     std::vector<std::string> overrides;
-    if (set)
-        for (const auto& [key, value] : *set) {
-            // A number as its shortest exact text, so that the override is the value given.
-            const std::string text =
-                py::isinstance<py::str>(value) ? value.cast<std::string>() : shortest_text(number(value));
-            overrides.push_back(key.cast<std::string>() + "=" + text);
-        }
-    return load_scenario(name_or_file, overrides);
+    for (const auto& [key, value] : dict_argument(set, "set")) {
+        require_parameter(key, {"", 0, key});  // the command line's message, before '=' in a key could split it
+        // A number as its shortest exact text, so that the override is the value given.
+        const std::string name = "set['" + key + "']";
+        const std::string text =
+            PyUnicode_Check(value.ptr()) ? text_argument(value, name) : shortest_text(number_argument(value, name));
+        overrides.push_back(key + "=" + text);
+    }
+    return load_scenario(scenario, overrides);
 }
 
-RunSpec run_arguments(const Scenario& scenario, const std::string& config, const std::optional<std::string>& runway,
-                      const std::vector<std::string>& faults) {
-    return make_run_spec(scenario.parameters, config, runway.value_or(""), faults);
+RunSpec run_arguments(const Scenario& scenario, py::handle config, py::handle runway, py::handle faults) {
+    return make_run_spec(scenario.parameters, text_argument(config, "config"),
+                         optional_text_argument(runway, "runway").value_or(""), text_list_argument(faults, "faults"));
 }
 
-void apply_inputs(Parameters& plant, const std::optional<py::dict>& inputs) {
-    if (!inputs) return;
-    for (const auto& [key, value] : *inputs) set_parameter(plant, key.cast<std::string>(), number(value), {});
+void apply_inputs(Parameters& plant, py::handle inputs) {
+    for (const auto& [key, value] : dict_argument(inputs, "inputs"))
+        set_parameter(plant, key, number_argument(value, "inputs['" + key + "']"), {});
 }
 
 }  // namespace isbs::python

@@ -1,7 +1,6 @@
 // isbs.simulate: one landing, the fields of `isbs simulate --json`, optionally its trace.
 
-#include <pybind11/stl.h>
-
+#include "arguments.h"
 #include "bindings.h"
 #include "json_object.h"
 #include "landing_json.h"
@@ -14,10 +13,11 @@ namespace py = pybind11;
 
 namespace {
 
-py::dict simulate(const std::string& scenario_name, const std::optional<py::dict>& set,
-                  const std::optional<py::dict>& inputs, const std::string& config,
-                  const std::optional<std::string>& runway, const std::vector<std::string>& faults, bool trace,
-                  bool reference) {
+py::dict simulate(const py::object& scenario_name, const py::object& set, const py::object& inputs,
+                  const py::object& config, const py::object& runway, const py::object& faults,
+                  const py::object& trace_flag, const py::object& reference_flag) {
+    const bool trace = flag_argument(trace_flag, "trace");
+    const bool reference = flag_argument(reference_flag, "reference");
     const Scenario scenario = load_scenario_arguments(scenario_name, set);
     const Parameters& p = scenario.parameters;
     RunSpec spec = run_arguments(scenario, config, runway, faults);
@@ -42,7 +42,7 @@ py::dict simulate(const std::string& scenario_name, const std::optional<py::dict
 void bind_simulate(py::module_& module) {
     module.def("simulate", &simulate, py::arg("scenario") = "paper-sim", py::arg("set") = py::none(),
                py::arg("inputs") = py::none(), py::arg("config") = "isbs", py::arg("runway") = py::none(),
-               py::arg("faults") = std::vector<std::string>{}, py::arg("trace") = false,
+               py::arg("faults") = py::tuple(), py::arg("trace") = false,
                py::arg("reference") = false,
                R"doc(Simulates one landing, as `isbs simulate --json` does.
 
@@ -58,7 +58,9 @@ trace      add 'trace': {column: numpy array}, every controller tick (--trace CS
 reference  the tight-tolerance reference integration (--reference; slow)
 
 Returns a dict with the fields of `isbs simulate --json` (None for null). Bad input
-raises ValueError with the command line's message.)doc");
+raises ValueError with the command line's message; an argument of the wrong type
+(bytes for a str, a str for the list faults, a dict key that is not a str) TypeError
+naming it.)doc");
 }
 
 }  // namespace isbs::python

@@ -4,15 +4,25 @@
 #include <string>
 #include <thread>
 
+#include "arguments.h"
 #include "input_error.h"
+#include "thread_limit.h"
 
 namespace isbs::python {
 
-int thread_count(const std::optional<int>& threads) {
-    if (!threads) return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-    if (*threads < 1)
-        throw InputError({"", 0, "threads"}, "a whole number of at least 1, got " + std::to_string(*threads));
-    return *threads;
+namespace py = pybind11;
+
+int thread_count(py::handle threads) {
+    if (threads.is_none()) return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    if (PyBool_Check(threads.ptr()) || !PyIndex_Check(threads.ptr()))
+        wrong_type("threads", thread_count_rule() + " or None (every core)", threads);
+    const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(threads.ptr()));
+    if (!index) throw py::error_already_set();
+    int overflow = 0;
+    const long long count = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    if (overflow != 0 || !thread_count_allowed(count))
+        throw InputError({"", 0, "threads"}, thread_count_rule() + ", got " + py::str(index).cast<std::string>());
+    return static_cast<int>(count);
 }
 
 }  // namespace isbs::python

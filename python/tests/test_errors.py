@@ -42,7 +42,7 @@ def test_a_value_out_of_range_names_its_row(cli):
 
 @pytest.mark.parametrize("keywords, message", [
     ({"outputs": ["stop_distance"]}, "outputs: unknown output 'stop_distance' (outputs: status, stopped, "),
-    ({"threads": 0}, "threads: a whole number of at least 1, got 0"),
+    ({"threads": 0}, "threads: a whole number from 1 to 1024, got 0"),
     ({"values": np.ones((2, 3))}, "values: expected an (N, 1) array, a column per key, got shape (2, 3)"),
     ({"values": np.ones(2)}, "values: expected an (N, 1) array, a column per key, got shape (2,)"),
     ({"keys": ["run.v0", "run.v0"], "values": np.ones((1, 2))}, "keys: 'run.v0' given twice"),
