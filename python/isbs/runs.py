@@ -5,9 +5,10 @@ A runs.csv is what `isbs run` writes: UTF-8 text, a header whose first column is
 'run', then a line per run with as many cells, every line ending in a newline. A
 UTF-8 byte-order mark before the header (a spreadsheet's or an editor's, saving the
 file again) is dropped. Anything else such a file cannot hold raises ValueError
-"FILE:LINE: what is wrong": no header, a NUL byte, bytes that are not UTF-8, a line
-with another number of cells, a last line without its newline (a truncated file), a
-column named twice or not at all, a run number that is not a whole number.
+"FILE:LINE: what is wrong": no header, a UTF-16 or UTF-32 byte-order mark, a NUL
+byte, bytes that are not UTF-8, a line with another number of cells, a last line
+without its newline (a truncated file), a column named twice or not at all, a run
+number that is not a whole number.
 """
 
 import codecs
@@ -33,6 +34,10 @@ def _text(path):
         data = file.read()
     if data.startswith(codecs.BOM_UTF8):
         data = data[len(codecs.BOM_UTF8):]
+    for encoding, marks in (("UTF-32", (codecs.BOM_UTF32_LE, codecs.BOM_UTF32_BE)),
+                            ("UTF-16", (codecs.BOM_UTF16_LE, codecs.BOM_UTF16_BE))):
+        if data.startswith(marks):
+            raise _error(path, 1, f"a {encoding} byte-order mark: runs.csv is UTF-8 text (save it as UTF-8)")
     if not data:
         raise _error(path, 1, "empty: no header line (not a runs.csv of isbs run)")
     nul = data.find(b"\0")

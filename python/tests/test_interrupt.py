@@ -6,6 +6,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
 import time
 
 import isbs
@@ -27,15 +28,20 @@ LONG_SIMULATE_MANY = """
 
 def interrupt(code, count):
     """Runs `code` in a new interpreter and returns the lines it prints; half a second
-    after each of its first `count` lines it is sent SIGINT."""
+    after each of its first `count` lines it is sent SIGINT. Killed after 120 s."""
     process = subprocess.Popen([sys.executable, "-c", textwrap.dedent(code)], stdout=subprocess.PIPE, text=True)
+    watchdog = threading.Timer(120, process.kill)  # one that ignores SIGINT fails the test, not the run
+    watchdog.start()
     lines = []
-    for line in process.stdout:
-        lines.append(line.strip())
-        if len(lines) <= count:
-            time.sleep(0.5)
-            process.send_signal(signal.SIGINT)
-    assert process.wait(timeout=120) == 0, lines
+    try:
+        for line in process.stdout:
+            lines.append(line.strip())
+            if len(lines) <= count:
+                time.sleep(0.5)
+                process.send_signal(signal.SIGINT)
+        assert process.wait() == 0, lines
+    finally:
+        watchdog.cancel()
     return lines
 
 
