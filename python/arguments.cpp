@@ -62,9 +62,12 @@ std::optional<std::string> optional_path_argument(py::handle value, const std::s
 }
 
 std::vector<std::string> text_list_argument(py::handle value, const std::string& name) {
-    if (!PyList_Check(value.ptr()) && !PyTuple_Check(value.ptr())) wrong_type(name, "a list of str", value);
+    PyObject* object = value.ptr();
+    if (!PySequence_Check(object) || PyUnicode_Check(object) || PyBytes_Check(object) || PyByteArray_Check(object))
+        wrong_type(name, "a list of str", value);
     std::vector<std::string> texts;
-    for (const py::handle item : value) texts.push_back(text_argument(item, name + "[" + std::to_string(texts.size()) + "]"));
+    for (const py::handle item : py::reinterpret_borrow<py::sequence>(value))
+        texts.push_back(text_argument(item, name + "[" + std::to_string(texts.size()) + "]"));
     return texts;
 }
 

@@ -31,7 +31,8 @@ std::string path_argument(pybind11::handle value, const std::string& name);
 /// None, or path_argument.
 std::optional<std::string> optional_path_argument(pybind11::handle value, const std::string& name);
 
-/// A list or tuple of str (a str alone is not a list of one), item i named NAME[i].
+/// A list, a tuple or another sequence (a numpy array) of str, item i named NAME[i]; a
+/// str or bytes alone is not a list of one.
 std::vector<std::string> text_list_argument(pybind11::handle value, const std::string& name);
 
 /// None (no entries) or a dict with str keys: its entries in the dict's order.

@@ -7,10 +7,17 @@ Sobol' estimators and designs of experiments drive isbs.simulate_many.
     f(ot.Sample([[5600, 80], [6000, 78]]))   # one simulate_many call for the whole sample
 """
 
+import math
+import numbers
+
 import numpy as np
 import openturns as ot
 
 from . import _isbs
+from ._arguments import wrong_type
+
+#: The keywords of simulate_many that a function fixes for every evaluation.
+_FIXED_KEYWORDS = ("scenario", "set", "config", "runway", "faults", "threads")
 
 #: The unit each output's name ends in (stop_distance_m: m); outputs without one are '-'.
 _OUTPUT_UNITS = {"_m": "m", "_s": "s", "_pa": "Pa", "_nm": "N*m", "_mps": "m/s", "_j": "J"}
@@ -18,10 +25,20 @@ _OUTPUT_UNITS = {"_m": "m", "_s": "s", "_pa": "Pa", "_nm": "N*m", "_mps": "m/s",
 
 def output_unit(name):
     """The unit of output `name` (isbs.outputs()), read from the end of its name."""
+    if not isinstance(name, str):
+        raise wrong_type("name", "a str", name)
     for suffix, unit in _OUTPUT_UNITS.items():
         if name.endswith(suffix):
             return unit
     return "-"
+
+
+def _names(name, value):
+    """`value`, an iterable of names (a list, a tuple, numpy's str array), as a list; a
+    str or bytes alone is refused (TypeError), not read as its characters."""
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__iter__"):
+        raise wrong_type(name, "a list of str", value)
+    return list(value)
 
 
 def function(keys, outputs=("stop_distance_m",), *, gradient_step=1e-2, **fixed):
@@ -40,9 +57,18 @@ def function(keys, outputs=("stop_distance_m",), *, gradient_step=1e-2, **fixed)
 
     Evaluating it on a sample is one simulate_many call (parallel, in SIMD lanes); on a
     point, a call of one row. Its input description is 'key [unit]', its output
-    description 'output [unit]'. Bad keys, outputs or keywords raise ValueError here.
+    description 'output [unit]'. Bad keys, outputs or keywords raise ValueError here,
+    an argument of the wrong type (a str for keys, a keyword simulate_many does not
+    fix) TypeError naming it.
     """
-    keys, outputs = list(keys), list(outputs)
+    keys, outputs = _names("keys", keys), _names("outputs", outputs)
+    if isinstance(gradient_step, bool) or not isinstance(gradient_step, numbers.Real):
+        raise wrong_type("gradient_step", "a number", gradient_step)
+    if not (math.isfinite(gradient_step) and gradient_step > 0):
+        raise ValueError(f"gradient_step: a finite number above 0, got {gradient_step!r}")
+    for name in fixed:
+        if name not in _FIXED_KEYWORDS:
+            raise TypeError(f"{name}: not a keyword of simulate_many that a function fixes ({', '.join(_FIXED_KEYWORDS)})")
     _isbs.simulate_many(keys, np.empty((0, len(keys))), outputs=outputs, **fixed)  # checks every argument
     table = _isbs.parameters(fixed.get("scenario", "paper-sim"), fixed.get("set"))
 

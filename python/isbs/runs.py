@@ -16,15 +16,12 @@ import csv
 import io
 import os
 
+from ._arguments import wrong_type
+
 
 def _error(path, line, message):
     """ValueError 'PATH:LINE: MESSAGE', the form of every isbs message about a file."""
     return ValueError(f"{path}:{line}: {message}")
-
-
-def _wrong_type(name, expected, value):
-    """TypeError 'NAME: expected EXPECTED, got TYPE VALUE', as the extension's."""
-    return TypeError(f"{name}: expected {expected}, got {type(value).__name__} {repr(value)[:60]}")
 
 
 def _text(path):
@@ -108,11 +105,11 @@ def read_runs(folder, frame=False):
     import numpy as np
 
     if not isinstance(folder, (str, os.PathLike)) or not isinstance(os.fspath(folder), str):
-        raise _wrong_type("folder", "a str or an os.PathLike (pathlib.Path)", folder)
+        raise wrong_type("folder", "a str or an os.PathLike (pathlib.Path)", folder)
     if "\0" in os.fspath(folder):
         raise ValueError(f"folder: a NUL character in {os.fspath(folder)!r}")
     if not isinstance(frame, (bool, np.bool_)):
-        raise _wrong_type("frame", "True or False", frame)
+        raise wrong_type("frame", "True or False", frame)
     path = os.path.join(os.fspath(folder), "runs.csv")
     header, rows = _rows(path)
     lines = [line for line, _ in rows]

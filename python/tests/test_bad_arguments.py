@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 import isbs
+import isbs.openturns
 from conftest import SOURCE_DIR
 from test_interrupt import interrupt
 
@@ -188,6 +189,15 @@ WRONG_ARGUMENTS = [
     (lambda: isbs.run_campaign(CAMPAIGN, out=3), TypeError, "out: expected a str or an os.PathLike (pathlib.Path), got int"),
     (lambda: isbs.run_campaign(CAMPAIGN, resume="yes"), TypeError, "resume: expected True or False, got str 'yes'"),
     (lambda: isbs.run_campaign(CAMPAIGN + "\0x"), ValueError, "path: a NUL character at offset"),
+    (lambda: isbs.openturns.function("aircraft.mass"), TypeError, "keys: expected a list of str, got str 'aircraft.mass'"),
+    (lambda: isbs.openturns.function(MASS, "stop_distance_m"), TypeError, "outputs: expected a list of str, got str"),
+    (lambda: isbs.openturns.function(MASS, gradient_step="1%"), TypeError, "gradient_step: expected a number, got str"),
+    (lambda: isbs.openturns.function(MASS, gradient_step=np.nan), ValueError, "gradient_step: a finite number above 0"),
+    (lambda: isbs.openturns.function(MASS, gradient_step=0), ValueError, "gradient_step: a finite number above 0, got 0"),
+    (lambda: isbs.openturns.function(MASS, lanes=8), TypeError, "lanes: not a keyword of simulate_many that a function"),
+    (lambda: isbs.openturns.function(MASS, threads=100000), ValueError, "threads: a whole number from 1 to 1024, got"),
+    (lambda: isbs.openturns.function(MASS, set={1: 2}), TypeError, "set: expected str keys, got int 1"),
+    (lambda: isbs.openturns.output_unit(3), TypeError, "name: expected a str, got int 3"),
 ]
 
 
@@ -249,10 +259,10 @@ def test_read_runs_drops_a_utf8_byte_order_mark(tmp_path):
 
 @pytest.mark.parametrize("folder, frame, message", [
     (3, False, "folder: expected a str or an os.PathLike (pathlib.Path), got int 3"),
-    (None, False, "folder: expected a str or an os.PathLike (pathlib.Path), got NoneType None"),
+    (None, False, "folder: expected a str or an os.PathLike (pathlib.Path), got None"),
     (b"out", False, "folder: expected a str or an os.PathLike (pathlib.Path), got bytes b'out'"),
     (".", "yes", "frame: expected True or False, got str 'yes'"),
-    (".", None, "frame: expected True or False, got NoneType None"),
+    (".", None, "frame: expected True or False, got None"),
 ])
 def test_read_runs_names_an_argument_of_the_wrong_type(folder, frame, message):
     with pytest.raises(TypeError) as raised:
