@@ -14,13 +14,12 @@ std::string short_repr(py::handle value) {
     return text.size() > 60 ? text.substr(0, 57) + "..." : text;
 }
 
-/// A Python bool or a numpy.bool_ (numpy 2 calls it numpy.bool).
+}  // namespace
+
 bool is_bool(py::handle value) {
-    const char* type = Py_TYPE(value.ptr())->tp_name;
+    const char* type = Py_TYPE(value.ptr())->tp_name;  // numpy 2 calls numpy.bool_ numpy.bool
     return PyBool_Check(value.ptr()) || std::strcmp(type, "numpy.bool_") == 0 || std::strcmp(type, "numpy.bool") == 0;
 }
-
-}  // namespace
 
 void wrong_type(const std::string& name, const std::string& expected, py::handle got) {
     const std::string value = got.is_none() ? "None" : std::string(Py_TYPE(got.ptr())->tp_name) + " " + short_repr(got);

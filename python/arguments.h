@@ -19,6 +19,10 @@ namespace isbs::python {
 /// TypeError "NAME: expected EXPECTED, got TYPE VALUE" (the value's repr, cut short).
 [[noreturn]] void wrong_type(const std::string& name, const std::string& expected, pybind11::handle got);
 
+/// True for a Python bool or a numpy.bool_: not a number to any argument, though
+/// float() and operator.index() take them.
+bool is_bool(pybind11::handle value);
+
 /// A str without NUL characters, as UTF-8.
 std::string text_argument(pybind11::handle value, const std::string& name);
 

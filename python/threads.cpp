@@ -14,8 +14,8 @@ namespace py = pybind11;
 
 int thread_count(py::handle threads) {
     if (threads.is_none()) return static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-    if (PyBool_Check(threads.ptr()) || !PyIndex_Check(threads.ptr()))
-        wrong_type("threads", thread_count_rule() + " or None (every core)", threads);
+    const std::string expected = thread_count_rule() + " or None (every core)";
+    if (is_bool(threads) || !PyIndex_Check(threads.ptr())) wrong_type("threads", expected, threads);
     const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(threads.ptr()));
     if (!index) throw py::error_already_set();
     int overflow = 0;

@@ -73,6 +73,7 @@ def test_the_thread_rule_is_the_command_lines(cli, tmp_path):
     (2.0, TypeError, "threads: expected a whole number from 1 to 1024 or None (every core), got float 2.0"),
     ("2", TypeError, "threads: expected a whole number from 1 to 1024 or None (every core), got str '2'"),
     (True, TypeError, "threads: expected a whole number from 1 to 1024 or None (every core), got bool True"),
+    (np.True_, TypeError, "threads: expected a whole number from 1 to 1024 or None (every core), got numpy.bool_ True"),
 ])
 def test_threads_outside_the_rule(threads, error, message):
     with pytest.raises(error) as raised:
