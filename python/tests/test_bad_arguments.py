@@ -116,14 +116,13 @@ def test_the_address_space_limit_is_the_memory_there_is():
 
 
 CHECK_INTERRUPTED = """
-    import os, signal, numpy as np, isbs
+    import signal, numpy as np, isbs
     signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a terminal
-    # Results of a sixteenth of the memory: they fit, and their rows take the check
-    # of the values (a Python-held loop before the fix) many seconds.
-    rows = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE") // 8 // 16
+    # 2**27 rows: their results (1.07 GB) fit, and checking them takes seconds (56 ns a
+    # row), a loop that held the GIL and ignored SIGINT before the fix.
     print("started", flush=True)
     try:
-        isbs.simulate_many(["aircraft.mass"], np.broadcast_to([[5600.0]], (rows, 1)), threads=1)
+        isbs.simulate_many(["aircraft.mass"], np.broadcast_to([[5600.0]], (2**27, 1)), threads=1)
         print("finished before the interrupt", flush=True)
     except KeyboardInterrupt as error:
         print("interrupted:", error, flush=True)
