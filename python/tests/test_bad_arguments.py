@@ -195,7 +195,7 @@ WRONG_ARGUMENTS = [
     (lambda: isbs.openturns.function(MASS, gradient_step=np.nan), ValueError, "gradient_step: a finite number above 0"),
     (lambda: isbs.openturns.function(MASS, gradient_step=0), ValueError, "gradient_step: a finite number above 0, got 0"),
     (lambda: isbs.openturns.function(MASS, lanes=8), TypeError, "lanes: not a keyword of simulate_many that a function"),
-    (lambda: isbs.openturns.function(MASS, threads=100000), ValueError, "threads: a whole number from 1 to 1024, got"),
+    (lambda: isbs.openturns.function(MASS, threads=0), ValueError, "threads: a whole number from 1 to 1024, got 0"),
     (lambda: isbs.openturns.function(MASS, set={1: 2}), TypeError, "set: expected str keys, got int 1"),
     (lambda: isbs.openturns.output_unit(3), TypeError, "name: expected a str, got int 3"),
 ]
