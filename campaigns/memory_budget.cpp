@@ -20,19 +20,20 @@ double cgroup_memory_limit_bytes() {
 
 }  // namespace
 
-double available_memory_bytes() {
-    double available = 0;
-    const auto least = [&](double bytes) {
-        if (bytes > 0) available = available > 0 ? std::min(available, bytes) : bytes;
+MemoryLimit available_memory() {
+    MemoryLimit limit;
+    const auto least = [&](double bytes, const char* source) {
+        if (bytes > 0 && (limit.bytes == 0 || bytes < limit.bytes)) limit = {bytes, source};
     };
     const long pages = ::sysconf(_SC_PHYS_PAGES);
     const long page_bytes = ::sysconf(_SC_PAGESIZE);
-    if (pages > 0 && page_bytes > 0) least(static_cast<double>(pages) * static_cast<double>(page_bytes));
+    if (pages > 0 && page_bytes > 0)
+        least(static_cast<double>(pages) * static_cast<double>(page_bytes), "the machine's memory");
     rlimit address_space{};
     if (::getrlimit(RLIMIT_AS, &address_space) == 0 && address_space.rlim_cur != RLIM_INFINITY)
-        least(static_cast<double>(address_space.rlim_cur));
-    least(cgroup_memory_limit_bytes());
-    return available;
+        least(static_cast<double>(address_space.rlim_cur), "the address-space limit, ulimit -v");
+    least(cgroup_memory_limit_bytes(), "the cgroup's memory.max");
+    return limit;
 }
 
 std::string gigabytes_text(double bytes) {
@@ -43,11 +44,11 @@ std::string gigabytes_text(double bytes) {
 
 void check_fits_in_memory(const InputLocation& where, const std::string& what, double needed_bytes,
                           const std::string& remedy) {
-    const double memory_bytes = available_memory_bytes();
-    if (memory_bytes > 0 && needed_bytes > memory_bytes)
+    const MemoryLimit limit = available_memory();
+    if (limit.bytes > 0 && needed_bytes > limit.bytes)
         throw InputError(where, what + " need about " + gigabytes_text(needed_bytes) +
-                                    " of memory and this process may use " + gigabytes_text(memory_bytes) + " (" +
-                                    remedy + ")");
+                                    " of memory and this process may use " + gigabytes_text(limit.bytes) + " (" +
+                                    limit.source + "): " + remedy);
 }
 
 }  // namespace isbs

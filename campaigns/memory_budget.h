@@ -9,16 +9,20 @@
 
 namespace isbs {
 
-/// The memory this process may use, in bytes: the least of the machine's physical
-/// memory, the address-space limit (ulimit -v) and the cgroup's memory.max (a batch
-/// job's allocation); 0 when none of them says.
-double available_memory_bytes();
+/// The memory this process may use: the least of the machine's physical memory, the
+/// address-space limit (ulimit -v) and the cgroup's memory.max (a batch job's
+/// allocation), and which of them it is; 0 bytes when none of them says.
+struct MemoryLimit {
+    double bytes = 0;
+    std::string source;  ///< "the machine's memory", "the address-space limit, ulimit -v", "the cgroup's memory.max"
+};
+MemoryLimit available_memory();
 
 /// "1.23 GB": a byte count as the messages print it.
 std::string gigabytes_text(double bytes);
 
-/// InputError at `where` when `needed_bytes` exceed available_memory_bytes(): "`what` need
-/// about X GB of memory and this process may use Y GB (`remedy`)".
+/// InputError at `where` when `needed_bytes` exceed available_memory(): "`what` need
+/// about X GB of memory and this process may use Y GB (its source): `remedy`".
 void check_fits_in_memory(const InputLocation& where, const std::string& what, double needed_bytes,
                           const std::string& remedy);
 

@@ -6,8 +6,8 @@
 namespace isbs::python {
 
 /// InputError (ValueError) "values: N rows need X GB of memory (…) and there are Y GB
-/// (…)" when `rows` × `doubles_per_row` float64 exceed the memory this process can have:
-/// the machine's physical memory, or its address-space limit (ulimit -v) when lower.
+/// (…)" when `rows` × `doubles_per_row` float64 exceed the memory this process may use
+/// (available_memory: the machine's, ulimit -v or the cgroup's limit, the least).
 /// `what_a_row_holds` says what the doubles of a row are.
 void check_fits_in_memory(double rows, double doubles_per_row, const char* what_a_row_holds);
 
