@@ -51,4 +51,18 @@ void check_fits_in_memory(const InputLocation& where, const std::string& what, d
                                     limit.source + "): " + remedy);
 }
 
+std::string thread_stacks_problem(int threads) {
+    rlimit address_space{}, stack{};
+    if (::getrlimit(RLIMIT_AS, &address_space) != 0 || address_space.rlim_cur == RLIM_INFINITY) return "";
+    constexpr double kUnlimitedStackBytes = 8.0 * 1024 * 1024;
+    const double stack_bytes = ::getrlimit(RLIMIT_STACK, &stack) == 0 && stack.rlim_cur != RLIM_INFINITY
+                                   ? static_cast<double>(stack.rlim_cur)
+                                   : kUnlimitedStackBytes;
+    const double needed = threads * stack_bytes;
+    if (needed < static_cast<double>(address_space.rlim_cur)) return "";
+    return std::to_string(threads) + " threads reserve " + gigabytes_text(needed) + " of stack (ulimit -s each) and " +
+           "the address-space limit, ulimit -v, is " + gigabytes_text(static_cast<double>(address_space.rlim_cur)) +
+           ": fewer threads";
+}
+
 }  // namespace isbs

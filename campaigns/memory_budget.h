@@ -26,4 +26,10 @@ std::string gigabytes_text(double bytes);
 void check_fits_in_memory(const InputLocation& where, const std::string& what, double needed_bytes,
                           const std::string& remedy);
 
+/// "" when `threads` threads' stacks fit in the address-space limit (ulimit -v), else
+/// why not: each thread reserves a stack of the soft stack limit (ulimit -s; 8 MiB
+/// when unlimited, glibc's and OpenMP's usual size), so 1024 threads take 8.6 GB of
+/// address space, and past the limit OpenMP kills the process creating them.
+std::string thread_stacks_problem(int threads);
+
 }  // namespace isbs

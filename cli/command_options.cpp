@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "batch_landing.h"
+#include "memory_budget.h"
 #include "thread_limit.h"
 
 namespace isbs::cli {
@@ -12,8 +13,9 @@ void add_threads_option(CLI::App& app, int& threads, const std::string& help) {
         [](std::string& text) -> std::string {
             int value = 0;
             const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-            if (error == std::errc() && end == text.data() + text.size() && thread_count_allowed(value)) return "";
-            return thread_count_rule() + ", got '" + text + "'";
+            if (error != std::errc() || end != text.data() + text.size() || !thread_count_allowed(value))
+                return thread_count_rule() + ", got '" + text + "'";
+            return thread_stacks_problem(value);
         },
         "1 … " + std::to_string(kMaxThreads)));
 }

@@ -6,6 +6,7 @@
 
 #include "arguments.h"
 #include "input_error.h"
+#include "memory_budget.h"
 #include "thread_limit.h"
 
 namespace isbs::python {
@@ -22,6 +23,8 @@ int thread_count(py::handle threads) {
     const long long count = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
     if (overflow != 0 || !thread_count_allowed(count))
         throw InputError({"", 0, "threads"}, thread_count_rule() + ", got " + py::str(index).cast<std::string>());
+    if (const std::string problem = thread_stacks_problem(static_cast<int>(count)); !problem.empty())
+        throw InputError({"", 0, "threads"}, problem);
     return static_cast<int>(count);
 }
 

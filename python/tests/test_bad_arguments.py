@@ -58,6 +58,25 @@ def test_too_many_threads_raise_value_error_under_an_address_space_limit(tmp_pat
     assert not os.path.exists(tmp_path / "out")
 
 
+@pytest.mark.parametrize("call", CALLS)
+def test_threads_whose_stacks_exceed_the_address_space_limit_raise_value_error(tmp_path, call):
+    """1024 is inside the rule, but 1024 stacks of 8 MiB do not fit ulimit -v 8000000:
+    a ValueError that says so, not OpenMP's "Thread creation failed"."""
+    statement = CALLS[call].format(threads=1024, campaign=CAMPAIGN, out=str(tmp_path / "out"))
+    output = run_python(f"""
+        import resource
+        resource.setrlimit(resource.RLIMIT_STACK, (8 * 1024 * 1024, resource.getrlimit(resource.RLIMIT_STACK)[1]))
+        import isbs
+        try:
+            {statement}
+        except ValueError as error:
+            print("ValueError:", error)
+    """, 8_000_000 * 1024)
+    assert output == ("ValueError: threads: 1024 threads reserve 8.59 GB of stack (ulimit -s each) and the "
+                      "address-space limit, ulimit -v, is 8.19 GB: fewer threads")
+    assert not os.path.exists(tmp_path / "out")
+
+
 def test_the_thread_rule_is_the_command_lines(cli, tmp_path):
     with pytest.raises(ValueError) as error:
         isbs.run_campaign(CAMPAIGN, out=str(tmp_path / "out"), threads=1025)
