@@ -11,10 +11,12 @@ add_library(isbs_campaigns
   checkpoint.cpp
   distribution.cpp
   engine.cpp
+  json_text.cpp
   landing_batch.cpp
   latin_hypercube.cpp
   metric.cpp
   outcomes.cpp
+  output_folder.cpp
   pick_freeze.cpp
   record_layout.cpp
   record_reader.cpp

@@ -92,11 +92,17 @@ std::vector<Configuration> configuration_ids(const Context& context, const toml:
 
 void read_campaign_table(const Context& context, const toml::table& t, Campaign& c) {
     c.name = text(context, required(context, t, "campaign", "name"), "campaign.name");
-    // It names the output folder out/<name>: never a path of its own.
-    if (c.name.empty() || c.name == "." || c.name == ".." || c.name.find('/') != std::string::npos ||
-        c.name.find('\\') != std::string::npos)
+    // It names the output folder out/<name>: a safe folder name, never a path of its own.
+    constexpr std::size_t kMaxNameLength = 100;
+    const bool safe = std::all_of(c.name.begin(), c.name.end(), [](char ch) {
+        return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-' ||
+               ch == '_' || ch == '.';
+    });
+    if (!safe || c.name.empty() || c.name.size() > kMaxNameLength || c.name == "." || c.name == "..")
         throw InputError(at(context, *t.get("name"), "campaign.name"),
-                         "must be non-empty, not '.' or '..', and contain no '/' or '\\' (it names the output folder)");
+                         "must be non-empty, not '.' or '..', at most " + std::to_string(kMaxNameLength) +
+                             " characters, and only letters A-Z a-z, digits 0-9, '-', '_' and '.' (it names the "
+                             "output folder out/<name>)");
     if (const toml::node* node = t.get("mode"))
         c.mode = choice<CampaignMode>(context, *node, "campaign.mode", "mode", "modes",
                         {{"monte-carlo", CampaignMode::monte_carlo}, {"stratified", CampaignMode::stratified},
@@ -594,6 +600,10 @@ std::string_view design_name(SampleDesign design) {
 }
 
 Campaign parse_campaign(const std::string& text_bytes, const std::string& path) {
+    // The outputs record the file's path (summary.json, shard.json) for report and merge to read it again.
+    if (!is_valid_utf8(path))
+        throw InputError({path, 0, ""}, "not valid UTF-8: a campaign file's path is recorded in its outputs; "
+                                        "rename the file (or a folder above it)");
     const Context context{path};
     const toml::table root = parse_toml(text_bytes, path);
     check_shape(context, root);

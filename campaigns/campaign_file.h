@@ -14,7 +14,8 @@ namespace isbs {
 /// Reads and validates a campaign file.
 Campaign load_campaign(const std::string& path);
 
-/// Validates campaign TOML text; `path` names it in messages and anchors a relative scenario path.
+/// Validates campaign TOML text; `path` names it in messages and anchors a relative
+/// scenario path, and must be valid UTF-8 (the outputs record it: json_text.h).
 Campaign parse_campaign(const std::string& text, const std::string& path);
 
 /// InputError unless the campaign records runs (every mode but "subset"), as the commands

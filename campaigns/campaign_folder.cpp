@@ -3,30 +3,14 @@
 #include <sys/statvfs.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 
-#include "atomic_file.h"
 #include "input_error.h"
 #include "record_layout.h"
 #include "run_record.h"
 
 namespace isbs {
-
-void prepare_output_folder(const std::string& folder) {
-    namespace fs = std::filesystem;
-    std::error_code error;
-    if (fs::exists(folder, error) && !fs::is_directory(folder, error))
-        throw InputError({folder, 0, "--out"}, "not a folder (a file is in the way)");
-    fs::create_directories(folder, error);
-    // Another process (an MPI rank) may create it at the same moment: what counts is that it exists.
-    if (error && !fs::is_directory(folder))
-        throw InputError({folder, 0, "--out"}, "cannot create the output folder: " + error.message());
-    if (::access(folder.c_str(), W_OK | X_OK) != 0)
-        throw InputError({folder, 0, "--out"}, std::string("cannot write into the output folder: ") + std::strerror(errno));
-}
 
 namespace {
 
@@ -68,24 +52,24 @@ void check_campaign_fits(const std::string& folder, std::size_t slots, std::size
                                                   gigabytes(memory_bytes) + " (fewer runs per campaign)");
 }
 
-std::unique_ptr<Checkpoint> open_campaign_checkpoint(const Campaign& campaign, const std::string& out, bool resume,
-                                                     bool shard) {
+CampaignCheckpoint open_campaign_checkpoint(const Campaign& campaign, const std::string& out, bool resume, bool shard) {
+    namespace fs = std::filesystem;
     const std::string checkpoint_path = out + "/checkpoint.bin";
-    if (resume && !std::filesystem::exists(checkpoint_path)) {
-        // A finished folder: nothing to resume (a requeued job passes --resume every time).
-        if (std::filesystem::exists(out + "/records.bin") &&
-            std::filesystem::exists(out + (shard ? "/shard.json" : "/summary.json")))
-            return nullptr;
-        throw InputError({checkpoint_path, 0, "--resume"}, "no checkpoint to resume from");
-    }
+    std::error_code no_file;
+    const bool resuming = resume && fs::exists(fs::symlink_status(checkpoint_path, no_file));
+    // A finished folder: nothing to resume (a requeued job passes --resume every time).
+    if (resume && !resuming && fs::exists(out + "/records.bin", no_file) &&
+        fs::exists(out + (shard ? "/shard.json" : "/summary.json"), no_file))
+        return {};
+    const OutputFolderUse use = resuming ? OutputFolderUse::resume : OutputFolderUse::fresh;
+    check_output_folder(out, use);
     const RecordCodec codec(campaign.inputs.size(), campaign.faults.size());
     const std::size_t slots = RecordLayout(campaign).slots();
-    std::error_code no_file;
-    const std::uintmax_t written = resume ? std::filesystem::file_size(checkpoint_path, no_file) : 0;
+    const std::uintmax_t written = resuming ? fs::file_size(checkpoint_path, no_file) : 0;
     check_campaign_fits(out, slots, codec.length(), no_file ? 0 : written, !shard);
-    prepare_output_folder(out);
-    if (resume) remove_stale_temporaries(out);
-    return std::make_unique<Checkpoint>(checkpoint_path, campaign.file_hash, codec.length(), slots, resume);
+    prepare_output_folder(out, use);
+    return {std::make_unique<Checkpoint>(checkpoint_path, campaign.file_hash, codec.length(), slots, resuming),
+            resume && !resuming};
 }
 
 }  // namespace isbs

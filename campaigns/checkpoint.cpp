@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 
 #include "input_error.h"
+#include "new_file.h"
 
 namespace isbs {
 namespace {
@@ -56,7 +58,9 @@ Checkpoint::Checkpoint(std::string path, const std::string& campaign_hash, std::
     put_u64(header + 32, slots);
 
     if (resume) {
-        fd_ = ::open(path_.c_str(), O_RDWR);
+        fd_ = ::open(path_.c_str(), O_RDWR | O_NOFOLLOW | O_CLOEXEC);
+        if (fd_ < 0 && errno == ELOOP)
+            throw InputError({path_, 0, "--resume"}, "a symbolic link: isbs never writes through one (remove it)");
         if (fd_ < 0) throw InputError({path_, 0, "--resume"}, "no checkpoint to resume from");
         unsigned char existing[kHeaderBytes] = {};
         read_all(fd_, existing, kHeaderBytes, 0);
@@ -69,8 +73,7 @@ Checkpoint::Checkpoint(std::string path, const std::string& campaign_hash, std::
             why = "its header does not match this campaign's record layout (a damaged header)";
         if (why) throw InputError({path_, 0, ""}, why);
     } else {
-        fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_TRUNC, 0644);
-        if (fd_ < 0) throw InputError({path_, 0, ""}, std::string("cannot create the checkpoint: ") + std::strerror(errno));
+        fd_ = create_replacing(path_);
         write_all(fd_, header, kHeaderBytes, 0, path_);
     }
 }

@@ -20,8 +20,9 @@ namespace isbs {
 
 class Checkpoint final : public RecordStore {
 public:
-    /// Creates (resume = false: truncating any old one) or reopens (resume = true:
-    /// the file must exist and match the campaign) the checkpoint at `path`.
+    /// Creates (resume = false: a new file that replaces whatever entry `path` names,
+    /// never following a link: new_file.h) or reopens (resume = true: the file must
+    /// exist, not as a link, and match the campaign) the checkpoint at `path`.
     Checkpoint(std::string path, const std::string& campaign_hash, std::size_t record_length, std::size_t slots,
                bool resume);
     ~Checkpoint() override;

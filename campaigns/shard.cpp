@@ -1,3 +1,4 @@
+#include "json_text.h"
 #include "shard.h"
 
 #include <algorithm>
@@ -46,7 +47,7 @@ std::string manifest_json(const ShardManifest& m) {
                              {"shards", m.shard.count},    {"run_begin", m.run_begin},
                              {"run_end", m.run_end}};
     if (m.wall_time_s) j["wall_time_s"] = *m.wall_time_s;
-    return j.dump(2) + "\n";
+    return json_text(j);
 }
 
 ShardManifest read_manifest(const std::string& path) {

@@ -13,6 +13,7 @@
 #include "batch_landing.h"
 #include "command_options.h"
 #include "commands.h"
+#include "json_text.h"
 #include "repeated_landings.h"
 #include "scenario_options.h"
 
@@ -74,7 +75,7 @@ int run_bench(const BenchOptions& options) {
             j["one_at_a_time_landings_per_second"] = timings.front().per_second;
             j["speedup_over_one_at_a_time"] = last.per_second / timings.front().per_second;
         }
-        std::cout << j.dump(2) << '\n';
+        std::cout << json_text(j);
         return 0;
     }
     for (const Timing& t : timings)

@@ -21,6 +21,7 @@
 #include "command_options.h"
 #include "commands.h"
 #include "engine.h"
+#include "json_text.h"
 #include "record_reader.h"
 
 namespace isbs::cli {
@@ -66,25 +67,21 @@ WallTimeEstimate estimate_wall_time(const Campaign& campaign, int threads) {
     std::vector<std::vector<int>> sources;
     for (const Configuration c : campaign.configurations) sources.push_back(source_strata(campaign, strata, c));
     std::vector<double> steps(strata.size() * campaign.configurations.size(), 0.0);
-    try {
-        Checkpoint checkpoint(path.string(), sample.file_hash, RecordCodec(sample.inputs.size(), sample.faults.size()).length(),
-                              layout.slots(), false);
-        EngineOptions options;
-        options.threads = threads;
-        const EngineResult result = run_campaign(sample, checkpoint, options);
-        estimate.sample_seconds = result.wall_time_s;
-        for_each_record(sample, checkpoint, sample.runs, [&](const RunRecord& r) {
-            const auto c = static_cast<std::size_t>(r.configuration);
-            if (sources[c][static_cast<std::size_t>(r.stratum)] != r.stratum) return;  // reused, not simulated
-            steps[static_cast<std::size_t>(r.stratum) * campaign.configurations.size() + c] +=
-                static_cast<double>(r.landing.integrator.accepted_steps);
-            ++estimate.sample_landings;
-        });
-    } catch (...) {
-        std::filesystem::remove(path);
-        throw;
-    }
+    Checkpoint checkpoint(path.string(), sample.file_hash, RecordCodec(sample.inputs.size(), sample.faults.size()).length(),
+                          layout.slots(), false);
+    // Unlinked at once, used through its descriptor: no interruption or kill leaves it behind.
     std::filesystem::remove(path);
+    EngineOptions options;
+    options.threads = threads;
+    const EngineResult result = run_campaign(sample, checkpoint, options);
+    estimate.sample_seconds = result.wall_time_s;
+    for_each_record(sample, checkpoint, sample.runs, [&](const RunRecord& r) {
+        const auto c = static_cast<std::size_t>(r.configuration);
+        if (sources[c][static_cast<std::size_t>(r.stratum)] != r.stratum) return;  // reused, not simulated
+        steps[static_cast<std::size_t>(r.stratum) * campaign.configurations.size() + c] +=
+            static_cast<double>(r.landing.integrator.accepted_steps);
+        ++estimate.sample_landings;
+    });
     double sample_steps = 0, campaign_steps = 0;
     for (std::size_t s = 0; s < strata.size(); ++s)
         for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
@@ -131,7 +128,7 @@ int plan_subset(const Campaign& campaign, bool json) {
                              {"max_levels", s.max_levels},
                              {"max_landings_per_configuration", subset_max_landings(campaign)},
                              {"levels", "adaptive: about log P / log level_probability, not known in advance"}};
-    std::cout << j.dump(2) << '\n';
+    std::cout << json_text(j);
     return 0;
 }
 
@@ -189,7 +186,7 @@ int run_plan(const PlanOptions& options) {
                          {"sample_landings", time.sample_landings},
                          {"sample_wall_time_s", time.sample_seconds},
                          {"wall_time_s_on_cores", cores}};
-        std::cout << j.dump(2) << '\n';
+        std::cout << json_text(j);
         return 0;
     }
 

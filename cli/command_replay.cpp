@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "engine.h"
 #include "input_error.h"
+#include "json_text.h"
 #include "runs_csv.h"
 #include "trace.h"
 
@@ -73,7 +74,7 @@ int run_replay(const ReplayOptions& options) {
     if (options.json) {
         nlohmann::ordered_json j;
         for (std::size_t i = 0; i < columns.size(); ++i) j[columns[i]] = cells[i];
-        std::cout << j.dump(2) << '\n';
+        std::cout << json_text(j);
     } else {
         for (std::size_t i = 0; i < columns.size(); ++i) std::cout << columns[i] << " = " << cells[i] << '\n';
     }

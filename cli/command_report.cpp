@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "html_report.h"
 #include "input_error.h"
+#include "output_folder.h"
 #include "record_layout.h"
 #include "run_record.h"
 
@@ -49,6 +50,7 @@ int run_report(const ReportOptions& options) {
                           p.value("shards", 0), std::nullopt};
     if (p.contains("shards_wall_time_s") && p["shards_wall_time_s"].is_number())
         provenance.shards_wall_time_s = p["shards_wall_time_s"].get<double>();
+    prepare_output_folder(options.dir, OutputFolderUse::report);
     write_report_files(options.dir, campaign, records, statistics, provenance);
     std::cout << "report: " << options.dir << "/report.html\n";
     return statistics.all_criteria_hold ? 0 : 1;

@@ -109,11 +109,13 @@ int run_run(const RunOptions& options) {
     }
 #endif
     const std::string checkpoint_path = out + "/checkpoint.bin";
-    const std::unique_ptr<Checkpoint> checkpoint = open_campaign_checkpoint(campaign, out, options.resume, shard.has_value());
-    if (!checkpoint) {
+    const CampaignCheckpoint opened = open_campaign_checkpoint(campaign, out, options.resume, shard.has_value());
+    if (!opened.checkpoint) {
         std::cout << "isbs: " << out << " is finished; nothing to resume\n";
         return 0;
     }
+    if (opened.started_afresh) std::cerr << "isbs: no checkpoint in " << out << ": starting the campaign afresh\n";
+    const std::unique_ptr<Checkpoint>& checkpoint = opened.checkpoint;
     const RecordLayout layout(campaign);
 
     long items_total = 0;

@@ -7,6 +7,7 @@
 #include "atomic_file.h"
 #include "commands.h"
 #include "configurations.h"
+#include "json_text.h"
 #include "landing.h"
 #include "landing_json.h"
 #include "run.h"
@@ -85,7 +86,7 @@ int run_simulate(const SimulateOptions& options) {
     }
 
     if (options.json)
-        std::cout << run_json(scenario.name, spec, outcome).dump(2) << '\n';
+        std::cout << json_text(run_json(scenario.name, spec, outcome));
     else
         print_text(scenario, spec, outcome);
     if (!options.trace_path.empty() && !options.json) std::cout << "trace written to " << options.trace_path << '\n';

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "json_text.h"
 #include "scenario_options.h"
 #include "sizing.h"
 
@@ -35,7 +36,7 @@ int run_size(const SizeOptions& options) {
         j["min_gas_volume_m3"] = r.min_gas_volume_m3;
         j["gas_volume_m3"] = p.accumulator.gas_volume_m3;
         j["gas_volume_ok"] = r.gas_volume_ok;
-        std::cout << j.dump(2) << '\n';
+        std::cout << json_text(j);
     } else {
         std::cout << std::fixed << std::setprecision(3) << "sizing of scenario " << scenario.name
                   << " (uniform deceleration from " << p.run.touchdown_speed_mps << " m/s in "

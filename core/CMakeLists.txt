@@ -14,11 +14,13 @@ add_library(isbs_core
   atomic_file.cpp
   batch_landing.cpp
   controller.cpp
+  descriptor_buffer.cpp
   input_error.cpp
   landing.cpp
   landing_lane.cpp
   landing_metrics.cpp
   lqr.cpp
+  new_file.cpp
   parameter_table.cpp
   plant.cpp
   scenario.cpp

@@ -3,75 +3,61 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
-#include <cerrno>
-#include <cstring>
-#include <stdexcept>
 
 #include "input_error.h"
+#include "new_file.h"
 
 namespace isbs {
 
 namespace {
 
 /// Flushes a file (or a folder's entries) to the device: what a rename is worth after a power loss.
-void sync_path(const std::string& path, const std::string& what) {
-    const int fd = ::open(path.c_str(), O_RDONLY);
+void sync_path(const std::string& path, int flags, const std::string& what) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC | flags);
     if (fd < 0) throw io_error("open " + what, path);
     const int result = ::fsync(fd);
     ::close(fd);
     if (result != 0) throw io_error("flush " + what, path);
 }
 
-std::string folder_of(const std::string& path) {
+void sync_folder_of(const std::string& path) {
     const std::string parent = std::filesystem::path(path).parent_path().string();
-    return parent.empty() ? "." : parent;
+    sync_path(parent.empty() ? "." : parent, O_DIRECTORY, "the folder");
 }
 
 }  // namespace
 
 AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), temporary_(path_ + ".tmp." + std::to_string(::getpid())) {
-    out_.open(temporary_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw InputError({path_, 0, ""}, std::string("cannot write here: ") + std::strerror(errno));
-}
+    : path_(std::move(path)), temporary_(temporary_name(path_)), fd_(create_new_file(temporary_, path_)), buffer_(fd_),
+      out_(&buffer_) {}
 
 AtomicFile::~AtomicFile() {
-    if (committed_) return;
-    out_.close();
-    std::error_code ignored;
-    std::filesystem::remove(temporary_, ignored);
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_) ::unlink(temporary_.c_str());
 }
 
 void AtomicFile::commit() {
     out_.flush();
-    const bool written = static_cast<bool>(out_);
-    out_.close();
-    try {
-        if (!written) throw io_error("write", temporary_);
-        sync_path(temporary_, "the file");
-        if (std::rename(temporary_.c_str(), path_.c_str()) != 0) throw io_error("rename into", path_);
-    } catch (...) {
-        std::error_code ignored;
-        std::filesystem::remove(temporary_, ignored);
-        throw;
+    const bool written = static_cast<bool>(out_) && ::fsync(fd_) == 0;
+    const int write_error = errno;
+    const bool closed = ::close(fd_) == 0;  // a network file system may report a failed write only here
+    fd_ = -1;
+    if (!written || !closed) {
+        if (!written) errno = write_error;
+        throw io_error("write", temporary_);  // the destructor removes the temporary
     }
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) throw io_error("rename into", path_);
     committed_ = true;
-    sync_path(folder_of(path_), "the folder");
-}
-
-void remove_stale_temporaries(const std::string& folder) {
-    std::error_code error;
-    for (const auto& entry : std::filesystem::directory_iterator(folder, error))
-        if (entry.path().filename().string().find(".tmp.") != std::string::npos)
-            std::filesystem::remove(entry.path(), error);
+    sync_folder_of(path_);
 }
 
 void sync_rename(const std::string& from, const std::string& to) {
-    sync_path(from, "the file");
+    sync_path(from, 0, "the file");
     if (std::rename(from.c_str(), to.c_str()) != 0) throw io_error("rename into", to);
-    sync_path(folder_of(to), "the folder");
+    sync_folder_of(to);
 }
 
 }  // namespace isbs

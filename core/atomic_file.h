@@ -1,12 +1,15 @@
 #pragma once
-// An output file that appears whole or not at all: written under a temporary name
-// beside the target, flushed to the device, renamed over it by commit(), and the
-// folder flushed too (crash- and power-loss-safe). Dropped uncommitted (an error, an
-// interruption), the temporary is removed; one left by a kill is removed by
-// remove_stale_temporaries on the next resume.
+// An output file that appears whole or not at all: written under its temporary name
+// beside the target (created new, never through a link: new_file.h), flushed to the
+// device, renamed over the target by commit(), and the folder flushed too (crash- and
+// power-loss-safe). Dropped uncommitted (an error, an interruption), the temporary is
+// removed; one a kill left in a campaign folder is removed by the next command that
+// writes the folder (prepare_output_folder, campaigns/output_folder.h).
 
-#include <fstream>
+#include <ostream>
 #include <string>
+
+#include "descriptor_buffer.h"
 
 namespace isbs {
 
@@ -23,12 +26,11 @@ public:
 
 private:
     std::string path_, temporary_;
-    std::ofstream out_;
+    int fd_;
+    DescriptorBuffer buffer_;
+    std::ostream out_;
     bool committed_ = false;
 };
-
-/// Removes the temporaries (NAME.tmp.PID) a killed process left in `folder`.
-void remove_stale_temporaries(const std::string& folder);
 
 /// Renames `from` over `to` with both flushed to the device (IoError otherwise).
 void sync_rename(const std::string& from, const std::string& to);

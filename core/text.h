@@ -1,6 +1,6 @@
 #pragma once
 // The small text kit every message and writer uses: number formatting, XML/HTML
-// escaping and FNV-1a hashing, each written once.
+// escaping, UTF-8 validation and FNV-1a hashing, each written once.
 
 #include <cstdint>
 #include <string>
@@ -34,6 +34,10 @@ std::string significant_text(double value, int digits);
 /// Text for XML or HTML content and attribute values: & < > " ' as references, and
 /// the control characters XML 1.0 forbids (all below U+0020 but tab, LF, CR) as U+FFFD.
 std::string xml_escape(std::string_view text);
+
+/// True when `bytes` is well-formed UTF-8 (RFC 3629: shortest forms only, no
+/// surrogates, nothing above U+10FFFF).
+bool is_valid_utf8(std::string_view bytes);
 
 /// The items with `separator` between them: the lists of allowed values in messages.
 std::string join(const std::vector<std::string>& items, std::string_view separator);

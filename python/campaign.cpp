@@ -36,8 +36,9 @@ nlohmann::ordered_json read_summary(const std::string& out) {
 /// interrupted (the finished runs stay in the checkpoint). Needs no GIL.
 bool run_into(const Campaign& campaign, const std::string& out, int threads, bool resume,
               const std::atomic<bool>* interrupt) {
-    const std::unique_ptr<Checkpoint> checkpoint = open_campaign_checkpoint(campaign, out, resume, false);
-    if (!checkpoint) return true;  // finished before: nothing to resume
+    const CampaignCheckpoint opened = open_campaign_checkpoint(campaign, out, resume, false);
+    if (!opened.checkpoint) return true;  // finished before: nothing to resume
+    const std::unique_ptr<Checkpoint>& checkpoint = opened.checkpoint;
     EngineOptions engine;
     engine.threads = threads;
     engine.interrupt = interrupt;
@@ -84,7 +85,10 @@ and records.bin into `out` (None: out/<campaign name>/) and returns summary.json
 dict; its 'criteria' say whether each holds (`isbs run` exits 1 when one fails, this
 returns all the same). The outputs are the same bytes as `isbs run` writes, outside
 'provenance'. threads: None for every core. resume: continue an interrupted campaign
-from its checkpoint (a finished folder returns its summary). Ctrl-C stops it with
+from its checkpoint (a finished folder returns its summary; a folder without a
+checkpoint starts afresh). `out` is refused (ValueError) as `isbs run` refuses it: a
+symbolic link, a pseudo file system, or, unless resumed, a folder holding files isbs
+did not write. Ctrl-C stops it with
 KeyboardInterrupt, the finished runs kept. Bad input raises ValueError with the
 command line's message (file, line, key).)doc");
 }

@@ -2,6 +2,7 @@
 
 #include "atomic_file.h"
 #include "html_report.h"
+#include "json_text.h"
 #include "runs_csv.h"
 #include "subset_statistics.h"
 
@@ -11,7 +12,7 @@ namespace {
 void write_summary(const std::string& out, const Campaign& campaign, const CampaignStatistics& statistics,
                    const Provenance& provenance) {
     AtomicFile summary(out + "/summary.json");
-    summary.stream() << summary_json(campaign, statistics, provenance).dump(2) << '\n';
+    summary.stream() << json_text(summary_json(campaign, statistics, provenance));
     summary.commit();
 }
 

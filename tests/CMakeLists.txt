@@ -42,6 +42,7 @@ add_executable(isbs_tests
   test_subset_campaign.cpp
   test_subset_simulation.cpp
   test_sizing.cpp
+  test_output_safety.cpp
   test_svg_plot.cpp)
 target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core
                       isbs_compile_options)

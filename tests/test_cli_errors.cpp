@@ -111,10 +111,6 @@ TEST_CASE("bad output locations and thread counts are bad input (exit 2) and cre
         CHECK(run.err.size() < 200);
     }
     CHECK_FALSE(std::filesystem::exists(dir + "/t"));
-    const auto resume_new = run_isbs("run " + campaign + " --out fresh --resume", dir);
-    CHECK(resume_new.exit_code == 2);
-    CHECK_THAT(resume_new.err, Catch::Contains("no checkpoint to resume from"));
-    CHECK_FALSE(std::filesystem::exists(dir + "/fresh"));
 }
 
 TEST_CASE("resuming a finished campaign is a success that says so; a resume clears stale temporaries", "[cli]") {

@@ -77,7 +77,10 @@ def test_bad_output_folders_raise_the_command_lines_message(source_dir, tmp_path
     campaign = os.path.join(source_dir, "tests", "campaigns", "determinism.toml")
     in_the_way = tmp_path / "a-file"
     in_the_way.write_text("")
-    for out, resume in [(in_the_way, False), (tmp_path / "never-run", True)]:
+    linked = tmp_path / "link"
+    (tmp_path / "elsewhere").mkdir()
+    linked.symlink_to(tmp_path / "elsewhere")
+    for out, resume in [(in_the_way, False), (linked, True)]:
         with pytest.raises(ValueError) as error:
             isbs.run_campaign(campaign, out=str(out), resume=resume)
         assert str(error.value) == cli.error("run", campaign, "--out", out, *(["--resume"] if resume else []))
