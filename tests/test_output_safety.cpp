@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "campaign_test_support.h"
+#include "json_text.h"
+#include "text.h"
 
 using isbs::test::read_text;
 using isbs::test::run_isbs;
@@ -168,6 +170,20 @@ TEST_CASE("a campaign file whose name is not UTF-8 is refused before the first l
         CHECK_THAT(run.err, Catch::Contains("\xff.toml: not valid UTF-8"));
         CHECK_FALSE(fs::exists(dir + "/out"));
     }
+}
+
+TEST_CASE("UTF-8 is checked to RFC 3629, and JSON is written whatever the bytes", "[output-safety]") {
+    for (const char* good : {"", "plain", "L\xc3\xa4nge", "\xe2\x82\xac", "\xf0\x9f\x9b\xac", "\xef\xbf\xbd", "\xf4\x8f\xbf\xbf"}) {
+        INFO(good);
+        CHECK(isbs::is_valid_utf8(good));
+    }
+    // A stray byte, a cut sequence, overlong forms, a surrogate, past U+10FFFF.
+    for (const char* bad : {"\xff.toml", "\xc3", "\xe2\x82", "\xc0\xaf", "\xe0\x80\xaf", "\xf0\x80\x80\xaf",
+                            "\xed\xa0\x80", "\xf4\x90\x80\x80", "\x80"}) {
+        INFO(bad);
+        CHECK_FALSE(isbs::is_valid_utf8(bad));
+    }
+    CHECK(isbs::json_text({{"host", "a\xff" "b"}}) == "{\n  \"host\": \"a\xef\xbf\xbd" "b\"\n}\n");
 }
 
 TEST_CASE("a folder on a pseudo file system and an overlong name are bad paths (exit 2)", "[cli][output-safety]") {
