@@ -102,7 +102,9 @@ int run_merge(const MergeOptions& options) {
 Command add_merge(CLI::App& app) {
     auto options = std::make_shared<MergeOptions>();
     app.add_option("shards", options->shards, "the shards' output folders (from isbs run --shard K/N)")->required();
-    app.add_option("--out", options->out, "the merged output folder")->required();
+    app.add_option("--out", options->out,
+                   "the merged output folder; not a symbolic link, and an existing one holds only files isbs writes")
+        ->required();
     app.add_option("--campaign", options->campaign, "the campaign file (default: the one the shards name)");
     return [options] { return run_merge(*options); };
 }

@@ -180,10 +180,13 @@ int run_run(const RunOptions& options) {
 Command add_run(CLI::App& app) {
     auto options = std::make_shared<RunOptions>();
     app.add_option("file", options->file, "campaign file (TOML; see campaigns/README.md)")->required();
-    app.add_option("--out", options->out, "output folder (default: out/<campaign name>/)");
+    app.add_option("--out", options->out,
+                   "output folder (default: out/<campaign name>/); not a symbolic link, and an existing one holds "
+                   "only files isbs writes (campaigns/README.md, The output folder)");
     add_threads_option(app, options->threads);
     add_lanes_option(app, options->lanes);
-    app.add_flag("--resume", options->resume, "continue an interrupted campaign from its checkpoint");
+    app.add_flag("--resume", options->resume,
+                 "continue an interrupted campaign from its checkpoint (with none, start afresh)");
     app.add_option("--shard", options->shard,
                    "run only shard K of N (K = 1 … N: runs floor((K-1) runs/N) … floor(K runs/N) - 1); "
                    "combine the shards with `isbs merge`")
