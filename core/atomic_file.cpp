@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdio>
 #include <filesystem>
 
 #include "input_error.h"
@@ -49,14 +48,14 @@ void AtomicFile::commit() {
         if (!written) errno = write_error;
         throw io_error("write", temporary_);  // the destructor removes the temporary
     }
-    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) throw io_error("rename into", path_);
+    rename_into_place(temporary_, path_);  // on failure, the destructor removes the temporary
     committed_ = true;
     sync_folder_of(path_);
 }
 
 void sync_rename(const std::string& from, const std::string& to) {
     sync_path(from, 0, "the file");
-    if (std::rename(from.c_str(), to.c_str()) != 0) throw io_error("rename into", to);
+    rename_into_place(from, to);
     sync_folder_of(to);
 }
 

@@ -21,7 +21,7 @@ public:
     AtomicFile& operator=(const AtomicFile&) = delete;
 
     std::ostream& stream() { return out_; }
-    /// Flushes, checks for write errors and renames into place; throws IoError.
+    /// Flushes, checks for write errors (IoError) and renames into place (new_file.h).
     void commit();
 
 private:
@@ -32,7 +32,7 @@ private:
     bool committed_ = false;
 };
 
-/// Renames `from` over `to` with both flushed to the device (IoError otherwise).
+/// Renames `from` over `to` (rename_into_place, new_file.h) with both flushed to the device.
 void sync_rename(const std::string& from, const std::string& to);
 
 }  // namespace isbs

@@ -12,7 +12,7 @@
 namespace isbs {
 namespace {
 
-/// A failure to create `target` (errno): of the machine (IoError), or of the path (InputError).
+/// A failure to create or rename into `target` (errno): of the machine (IoError), or of the path (InputError).
 [[noreturn]] void throw_cannot_create(const std::string& target) {
     if (errno == ENOSPC || errno == EDQUOT || errno == EIO || errno == ENOMEM || errno == EMFILE || errno == ENFILE)
         throw io_error("create", target);
@@ -31,15 +31,19 @@ int create_new_file(const std::string& path, const std::string& target) {
     return fd;
 }
 
+void rename_into_place(const std::string& from, const std::string& to) {
+    if (std::rename(from.c_str(), to.c_str()) != 0) throw_cannot_create(to);
+}
+
 int create_replacing(const std::string& path) {
     const std::string temporary = temporary_name(path);
     const int fd = create_new_file(temporary, path);
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        const int error = errno;
+    try {
+        rename_into_place(temporary, path);
+    } catch (...) {
         ::close(fd);
         ::unlink(temporary.c_str());
-        errno = error;
-        throw_cannot_create(path);
+        throw;
     }
     return fd;
 }

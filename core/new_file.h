@@ -21,6 +21,10 @@ std::string temporary_name(const std::string& path);
 /// failure of the machine (disk full, I/O error).
 int create_new_file(const std::string& path, const std::string& target);
 
+/// Renames `from` (a file of isbs's own) over `to`, replacing the entry at `to` — a link
+/// included, never followed. Errors as create_new_file's, naming `to`.
+void rename_into_place(const std::string& from, const std::string& to);
+
 /// A new empty file that takes the place of whatever entry `path` names: created as its
 /// temporary_name by create_new_file and renamed over `path` at once. Its descriptor.
 int create_replacing(const std::string& path);

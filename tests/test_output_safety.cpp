@@ -186,7 +186,7 @@ TEST_CASE("UTF-8 is checked to RFC 3629, and JSON is written whatever the bytes"
     CHECK(isbs::json_text({{"host", "a\xff" "b"}}) == "{\n  \"host\": \"a\xef\xbf\xbd" "b\"\n}\n");
 }
 
-TEST_CASE("a folder on a pseudo file system and an overlong name are bad paths (exit 2)", "[cli][output-safety]") {
+TEST_CASE("a folder on a pseudo file system, an overlong name and a folder in the way are bad paths (exit 2)", "[cli][output-safety]") {
     const std::string dir = isbs::test::make_temp_dir();
     for (const char* out : {"/proc/isbs", "/sys/isbs", "/proc"}) {
         INFO("--out " << out);
@@ -208,6 +208,10 @@ TEST_CASE("a folder on a pseudo file system and an overlong name are bad paths (
         CHECK(run.err.find("GB") == std::string::npos);
     }
     CHECK(entries(dir) == std::vector<std::string>{"a-file", "loop"});
+    fs::create_directories(dir + "/a-folder");
+    const auto trace = run_isbs("simulate --trace a-folder", dir);
+    CHECK(trace.exit_code == 2);
+    CHECK_THAT(trace.err, Catch::Contains("a-folder: cannot write here: Is a directory"));
 }
 
 TEST_CASE("an interrupted isbs plan leaves no timing sample in TMPDIR", "[cli][output-safety]") {
