@@ -32,12 +32,18 @@ nlohmann::ordered_json read_summary(const std::string& out) {
     return nlohmann::ordered_json::parse(file);
 }
 
-/// Runs the campaign's missing runs into `out` and writes its files; false when
-/// interrupted (the finished runs stay in the checkpoint). Needs no GIL.
-bool run_into(const Campaign& campaign, const std::string& out, int threads, bool resume,
-              const std::atomic<bool>* interrupt) {
+/// How run_into ended.
+struct CampaignEnd {
+    bool interrupted = false;     ///< the finished runs stay in the checkpoint
+    bool started_afresh = false;  ///< resume found no checkpoint
+};
+
+/// Runs the campaign's missing runs into `out` and writes its files. Needs no GIL.
+CampaignEnd run_into(const Campaign& campaign, const std::string& out, int threads, bool resume,
+                     const std::atomic<bool>* interrupt) {
     const CampaignCheckpoint opened = open_campaign_checkpoint(campaign, out, resume, false);
-    if (!opened.checkpoint) return true;  // finished before: nothing to resume
+    if (!opened.checkpoint) return {};  // finished before: nothing to resume
+    const CampaignEnd end{false, opened.started_afresh};
     const std::unique_ptr<Checkpoint>& checkpoint = opened.checkpoint;
     EngineOptions engine;
     engine.threads = threads;
@@ -45,13 +51,13 @@ bool run_into(const Campaign& campaign, const std::string& out, int threads, boo
     engine.stop_after_block = stopping_rule(campaign, *checkpoint);
     const std::string started_utc = utc_now();
     const EngineResult result = run_campaign(campaign, *checkpoint, engine);
-    if (result.interrupted) return false;
+    if (result.interrupted) return {true, end.started_afresh};
     write_campaign_files(out, campaign, *checkpoint, result.runs_done,
                          make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, threads, started_utc, result.wall_time_s,
                                          result.stopped_early));
     // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
     sync_rename(checkpoint->path(), out + "/records.bin");
-    return true;
+    return end;
 }
 
 py::object run_campaign_file(const std::string& path, const std::optional<std::string>& out,
@@ -59,15 +65,18 @@ py::object run_campaign_file(const std::string& path, const std::optional<std::s
     const int thread_total = thread_count(threads);
     const InterruptScope interrupt;
     std::string folder;
-    bool finished = false;
+    CampaignEnd end;
     {
         const py::gil_scoped_release release;
         const Campaign campaign = load_campaign(path);
         require_recorded_runs(campaign, "isbs.run_campaign");
         folder = out.value_or("out/" + campaign.name);
-        finished = run_into(campaign, folder, thread_total, resume, interrupt.flag());
+        end = run_into(campaign, folder, thread_total, resume, interrupt.flag());
     }
-    if (!finished)
+    if (end.started_afresh &&
+        PyErr_WarnEx(PyExc_UserWarning, ("no checkpoint in " + folder + ": started the campaign afresh").c_str(), 1) != 0)
+        throw py::error_already_set();
+    if (end.interrupted)
         interrupt.raise_if_interrupted("interrupted; the finished runs are kept in " + folder +
                                        "/checkpoint.bin: continue with run_campaign(..., resume=True)");
     return to_python(read_summary(folder));
@@ -86,7 +95,7 @@ dict; its 'criteria' say whether each holds (`isbs run` exits 1 when one fails, 
 returns all the same). The outputs are the same bytes as `isbs run` writes, outside
 'provenance'. threads: None for every core. resume: continue an interrupted campaign
 from its checkpoint (a finished folder returns its summary; a folder without a
-checkpoint starts afresh). `out` is refused (ValueError) as `isbs run` refuses it: a
+checkpoint starts afresh, with a UserWarning). `out` is refused (ValueError) as `isbs run` refuses it: a
 symbolic link, a pseudo file system, or, unless resumed, a folder holding files isbs
 did not write. Ctrl-C stops it with
 KeyboardInterrupt, the finished runs kept. Bad input raises ValueError with the

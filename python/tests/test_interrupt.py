@@ -8,6 +8,8 @@ import sys
 import textwrap
 import time
 
+import pytest
+
 import isbs
 
 LONG_SIMULATE_MANY = """
@@ -79,3 +81,11 @@ def test_an_interrupted_campaign_keeps_its_checkpoint_and_resumes(tmp_path):
     summary = isbs.run_campaign(str(tmp_path / "long.toml"), out=str(out), resume=True)
     assert summary["campaign"]["runs_done"] == runs
     assert os.path.exists(out / "records.bin") and not os.path.exists(out / "checkpoint.bin")
+
+
+def test_resume_without_a_checkpoint_starts_afresh_and_warns(tmp_path):
+    (tmp_path / "short.toml").write_text(CAMPAIGN.format(runs=20))
+    out = tmp_path / "never-run"
+    with pytest.warns(UserWarning, match="no checkpoint in .*never-run: started the campaign afresh"):
+        summary = isbs.run_campaign(str(tmp_path / "short.toml"), out=str(out), resume=True)
+    assert summary["campaign"]["runs_done"] == 20
