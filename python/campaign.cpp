@@ -43,7 +43,6 @@ CampaignEnd run_into(const Campaign& campaign, const std::string& out, int threa
                      const std::atomic<bool>* interrupt) {
     const CampaignCheckpoint opened = open_campaign_checkpoint(campaign, out, resume, false);
     if (!opened.checkpoint) return {};  // finished before: nothing to resume
-    const CampaignEnd end{false, opened.started_afresh};
     const std::unique_ptr<Checkpoint>& checkpoint = opened.checkpoint;
     EngineOptions engine;
     engine.threads = threads;
@@ -51,13 +50,13 @@ CampaignEnd run_into(const Campaign& campaign, const std::string& out, int threa
     engine.stop_after_block = stopping_rule(campaign, *checkpoint);
     const std::string started_utc = utc_now();
     const EngineResult result = run_campaign(campaign, *checkpoint, engine);
-    if (result.interrupted) return {true, end.started_afresh};
+    if (result.interrupted) return {true, opened.started_afresh};
     write_campaign_files(out, campaign, *checkpoint, result.runs_done,
                          make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, threads, started_utc, result.wall_time_s,
                                          result.stopped_early));
     // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
     sync_rename(checkpoint->path(), out + "/records.bin");
-    return end;
+    return {false, opened.started_afresh};
 }
 
 py::object run_campaign_file(const std::string& path, const std::optional<std::string>& out,
