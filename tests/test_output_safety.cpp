@@ -255,7 +255,7 @@ TEST_CASE("a fresh run, report or merge removes the temporaries a killed isbs le
     check_clean(dir + "/merged");
 }
 
-TEST_CASE("--resume without a checkpoint starts the campaign afresh and says so", "[cli][output-safety]") {
+TEST_CASE("a resume without a checkpoint starts the campaign afresh and says so", "[cli][output-safety]") {
     const std::string dir = isbs::test::make_temp_dir();
     REQUIRE(run_isbs("run " + test_campaign("determinism.toml") + " --out whole", dir).exit_code == 0);
     fs::create_directories(dir + "/empty");
