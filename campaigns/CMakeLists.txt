@@ -11,11 +11,13 @@ add_library(isbs_campaigns
   checkpoint.cpp
   distribution.cpp
   engine.cpp
+  json_text.cpp
   landing_batch.cpp
   latin_hypercube.cpp
   memory_budget.cpp
   metric.cpp
   outcomes.cpp
+  output_folder.cpp
   pick_freeze.cpp
   record_codec.cpp
   record_layout.cpp

@@ -23,8 +23,9 @@ namespace isbs {
 
 class Checkpoint final : public RecordStore {
 public:
-    /// Creates (resume = false: truncating any old one) or reopens (resume = true:
-    /// the file must exist and match the campaign) the checkpoint at `path` of the
+    /// Creates (resume = false: a new file that replaces whatever entry `path` names,
+    /// never following a link: new_file.h) or reopens (resume = true: the file must
+    /// exist, not as a link, and match the campaign) the checkpoint at `path` of the
     /// records `codec` encodes (its campaign hash, record length and slot count).
     Checkpoint(std::string path, const RecordCodec& codec, bool resume);
     ~Checkpoint() override;
