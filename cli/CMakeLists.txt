@@ -16,6 +16,7 @@ add_executable(isbs
   command_run.cpp
   command_simulate.cpp
   command_size.cpp
+  interrupt_handlers.cpp
   progress.cpp
   scenario_options.cpp)
 target_include_directories(isbs PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

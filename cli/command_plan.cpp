@@ -21,6 +21,7 @@
 #include "command_options.h"
 #include "commands.h"
 #include "engine.h"
+#include "interrupt_handlers.h"
 #include "json_text.h"
 #include "record_reader.h"
 
@@ -44,6 +45,7 @@ struct WallTimeEstimate {
     int threads = 1;
     long sample_landings = 0;
     double sample_seconds = 0;
+    bool interrupted = false;  ///< Ctrl-C or SIGTERM stopped the sample: no estimate
 };
 
 /// Runs the campaign's own first runs of every stratum (the same landings; drawn at
@@ -66,12 +68,16 @@ WallTimeEstimate estimate_wall_time(const Campaign& campaign, int threads) {
     std::vector<std::vector<int>> sources;
     for (const Configuration c : campaign.configurations) sources.push_back(source_strata(campaign, strata, c));
     std::vector<double> steps(strata.size() * campaign.configurations.size(), 0.0);
+    const InterruptHandlers handlers;  // from before the sample's file exists to its end
     Checkpoint checkpoint(path.string(), RecordCodec(sample), false);
     // Unlinked at once, used through its descriptor: no interruption or kill leaves it behind.
     std::filesystem::remove(path);
     EngineOptions options;
     options.threads = threads;
+    options.interrupt = &interrupt_requested();
     const EngineResult result = run_campaign(sample, checkpoint, options);
+    estimate.interrupted = result.interrupted;
+    if (estimate.interrupted) return estimate;
     estimate.sample_seconds = result.wall_time_s;
     for_each_record(sample, checkpoint, sample.runs, [&](const RunRecord& r) {
         const auto c = static_cast<std::size_t>(r.configuration);
@@ -137,6 +143,10 @@ int run_plan(const PlanOptions& options) {
     const int threads =
         options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     const WallTimeEstimate time = estimate_wall_time(campaign, threads);
+    if (time.interrupted) {
+        std::cerr << "isbs: interrupted during the timing sample; nothing written\n";
+        return 130;
+    }
     const auto id = [](Configuration c) { return std::string(configuration_info(c).id); };
 
     if (options.json) {

@@ -24,6 +24,7 @@
 #include "commands.h"
 #include "engine.h"
 #include "input_error.h"
+#include "interrupt_handlers.h"
 #include "progress.h"
 #include "provenance.h"
 #include "record_layout.h"
@@ -37,26 +38,6 @@
 
 namespace isbs::cli {
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
-
-/// SIGINT and SIGTERM set g_interrupted while it lives (the run stops at its next
-/// landing and exits 130); the default handlers again after.
-struct InterruptHandlers {
-    InterruptHandlers() {
-        g_interrupted.store(false);
-        std::signal(SIGINT, on_interrupt);
-        std::signal(SIGTERM, on_interrupt);
-    }
-    ~InterruptHandlers() {
-        std::signal(SIGINT, SIG_DFL);
-        std::signal(SIGTERM, SIG_DFL);
-    }
-    InterruptHandlers(const InterruptHandlers&) = delete;
-    InterruptHandlers& operator=(const InterruptHandlers&) = delete;
-};
 
 struct RunOptions {
     std::string file;
@@ -96,7 +77,7 @@ int run_subset(const Campaign& campaign, const RunOptions& options, int threads)
         std::cerr << subset_plan_line(campaign) << "\n";
         try {
             outcomes = run_subset_campaign(campaign, {.threads = threads, .lane_width = options.lanes,
-                                                      .interrupt = &g_interrupted});
+                                                      .interrupt = &interrupt_requested()});
         } catch (const BatchInterrupted&) {
             std::error_code ignored;
             if (!folder_existed) std::filesystem::remove(out, ignored);  // removes it only while still empty
@@ -157,7 +138,7 @@ int run_run(const RunOptions& options) {
     EngineOptions engine;
     engine.threads = threads;
     engine.lane_width = options.lanes;
-    engine.interrupt = &g_interrupted;
+    engine.interrupt = &interrupt_requested();
     engine.progress = [&](const EngineProgress& p) { progress.update(p); };
     if (shard) {
         engine.run_begin = shard->run_begin;
@@ -169,7 +150,8 @@ int run_run(const RunOptions& options) {
     const EngineResult result = [&] {
         const InterruptHandlers handlers;
 #ifdef ISBS_WITH_MPI
-        if (distributed) return run_campaign_mpi(campaign, checkpoint.get(), threads, options.lanes, &g_interrupted);
+        if (distributed)
+            return run_campaign_mpi(campaign, checkpoint.get(), threads, options.lanes, &interrupt_requested());
 #endif
         return run_campaign(campaign, *checkpoint, engine);
     }();

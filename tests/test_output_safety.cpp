@@ -87,7 +87,7 @@ TEST_CASE("a symbolic link planted as checkpoint.bin is replaced, never followed
         INFO(name);
         CHECK_FALSE(is_link(dir + "/out/" + name));
     }
-    CHECK(read_text(dir + "/out/records.bin").substr(0, 8) == "ISBSCKP2");
+    CHECK(read_text(dir + "/out/records.bin").substr(0, 8) == "ISBSCKP3");
 
     SECTION("so is one planted as the trace of a landing") {
         fs::create_symlink(victim, dir + "/trace.csv");
@@ -214,17 +214,19 @@ TEST_CASE("a folder on a pseudo file system, an overlong name and a folder in th
     CHECK_THAT(trace.err, Catch::Contains("a-folder: cannot write here: Is a directory"));
 }
 
-TEST_CASE("an interrupted isbs plan leaves no timing sample in TMPDIR", "[cli][output-safety]") {
+TEST_CASE("an interrupted isbs plan exits 130 and leaves no timing sample in TMPDIR", "[cli][output-safety]") {
     const std::string dir = isbs::test::make_temp_dir();
     fs::create_directories(dir + "/tmp");
     // Terminate the plan while its timing sample runs: once it holds the sample's file open.
     const ScopedTmpdir tmpdir(dir + "/tmp");
     const std::string sample_open = "ls -l /proc/$pid/fd 2>/dev/null | grep -q isbs-plan-";
-    const auto plan = run_isbs("plan " + test_campaign("interruptible.toml") + " --threads 1 >/dev/null 2>&1 & pid=$!; " +
+    const auto plan = run_isbs("plan " + test_campaign("interruptible.toml") + " --threads 1 >/dev/null 2>" + dir +
+                                   "/plan.err & pid=$!; " +
                                    "for i in $(seq 3000); do " + sample_open + " && break; sleep 0.001; done; " +
                                    "kill -TERM $pid; wait $pid",
                                dir);
-    CHECK(plan.exit_code == 128 + SIGTERM);
+    CHECK(plan.exit_code == 130);
+    CHECK_THAT(isbs::test::read_text(dir + "/plan.err"), Catch::Contains("interrupted during the timing sample"));
     CHECK(entries(dir + "/tmp").empty());
 }
 
