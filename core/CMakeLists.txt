@@ -27,6 +27,7 @@ add_library(isbs_core
   text.cpp
   toml_depth.cpp
   toml_input.cpp
+  toml_strings.cpp
   trace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios.cpp)
 add_library(isbs::core ALIAS isbs_core)

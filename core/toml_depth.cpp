@@ -1,8 +1,10 @@
 #include "toml_depth.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "input_error.h"
+#include "toml_strings.h"
 
 namespace isbs {
 
@@ -15,30 +17,26 @@ void check_toml_depth(std::string_view text, const std::string& file) {
         throw InputError({file, line, ""}, "nesting deeper than " + std::to_string(kMaxTomlDepth) +
                                                " levels (dotted keys, tables, arrays or inline tables)");
     };
-    for (std::size_t i = 0; i < text.size(); ++i) {
+    std::size_t i = 0;
+    while (i < text.size()) {
         const char c = text[i];
+        // Strings (a quoted key part among them) and comments are skipped whole; the
+        // newline that ends a comment or an unterminated string is read below.
+        if (c == '"' || c == '\'') {
+            const std::size_t end = toml_string_end(text, i);
+            line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(i),
+                                                text.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
+            i = end;
+            continue;
+        }
+        if (c == '#') {
+            i = std::min(text.find('\n', i), text.size());
+            continue;
+        }
         if (c == '\n') {
             ++line;
             if (open.empty()) in_key = true, key_parts = 1;
-            continue;
-        }
-        if (c == '#') {  // a comment, to the end of the line
-            while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
-            continue;
-        }
-        if (c == '"' || c == '\'') {  // a string: skip it whole (multi-line ones count their lines)
-            const bool multi = text.substr(i, 3) == std::string(3, c);
-            const std::string_view close = multi ? text.substr(i, 3) : text.substr(i, 1);
-            std::size_t j = i + close.size();
-            while (j < text.size() && text.substr(j, close.size()) != close) {
-                if (text[j] == '\\' && c == '"') ++j;
-                else if (text[j] == '\n') ++line;
-                ++j;
-            }
-            i = j + close.size() - 1;
-            continue;
-        }
-        if (c == '[' || c == '{') {
+        } else if (c == '[' || c == '{') {
             open.push_back(c);
             if (static_cast<int>(open.size()) > kMaxTomlDepth) fail();
             in_key = c == '{' || (c == '[' && open.size() <= 2 && in_key);  // a header's name is a key
@@ -53,6 +51,7 @@ void check_toml_depth(std::string_view text, const std::string& file) {
         } else if (c == '.' && in_key) {
             if (++key_parts > kMaxTomlDepth) fail();
         }
+        ++i;
     }
 }
 

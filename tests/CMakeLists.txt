@@ -42,7 +42,8 @@ add_executable(isbs_tests
   test_subset_campaign.cpp
   test_subset_simulation.cpp
   test_sizing.cpp
-  test_svg_plot.cpp)
+  test_svg_plot.cpp
+  test_toml_prescan.cpp)
 target_link_libraries(isbs_tests PRIVATE isbs_test_main isbs::reports isbs::campaigns isbs::faults isbs::core
                       isbs_compile_options)
 target_compile_definitions(isbs_tests PRIVATE
