@@ -7,7 +7,8 @@
 #   fuzz_campaign_parser  the campaign parser and validator
 #   fuzz_record_decoder   the record decoder on a checkpoint slot's bytes
 # Seeds: every campaign file of the project for the first two, with the long files of
-# fuzz/toml_seeds.py for the pre-scan; slots of real runs of the decoder's campaigns
+# fuzz/toml_seeds.py for the pre-scan, and TOML's tokens as a dictionary
+# (fuzz/toml.dict); slots of real runs of the decoder's campaigns
 # (fuzz/fuzz_record_seeds.cpp) for the third. Each target fuzzes in a child process
 # that is restarted after a finding (-fork=1 -ignore_crashes=1), so one defect does not
 # end its SECONDS. Each corpus grows in build-fuzz/corpus/TARGET; findings (crash-*,
@@ -32,12 +33,15 @@ done
 python3 fuzz/toml_seeds.py "$corpus/fuzz_toml_prescan"
 build-fuzz/fuzz/fuzz_record_seeds "$corpus/fuzz_record_decoder"
 
+# The TOML targets mutate with TOML's delimiters and escapes too (fuzz/toml.dict).
+declare -A options=([fuzz_toml_prescan]=-dict=fuzz/toml.dict [fuzz_campaign_parser]=-dict=fuzz/toml.dict
+                    [fuzz_record_decoder]=)
 status=0
 summary=()
 for target in "${targets[@]}"; do
   log=build-fuzz/logs/$target.log
-  build-fuzz/fuzz/"$target" -fork=1 -ignore_crashes=1 -max_total_time="$seconds" -max_len=262144 -timeout=10 \
-      -rss_limit_mb=4096 -artifact_prefix="build-fuzz/findings/$target/" "$corpus/$target" > "$log" 2>&1 || status=1
+  build-fuzz/fuzz/"$target" ${options[$target]} -fork=1 -ignore_crashes=1 -max_total_time="$seconds" \
+      -max_len=262144 -timeout=10 -rss_limit_mb=4096 -artifact_prefix="build-fuzz/findings/$target/" "$corpus/$target" > "$log" 2>&1 || status=1
   executions=$(grep -o '^#[0-9]*' "$log" | tail -n 1 | tr -d '#')
   summary+=("$target: ${executions:-0} executions, $(find "build-fuzz/findings/$target" -type f | wc -l) findings")
 done
