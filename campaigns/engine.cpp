@@ -60,12 +60,19 @@ struct CampaignContext {
     }
 };
 
+/// The twin's run: the sampled run without its faults, in `configuration`.
+void twin_spec_of(const CampaignContext& context, const SampledRun& sampled, int configuration, RunSpec& twin_spec) {
+    twin_spec = sampled.spec;
+    twin_spec.configuration = context.campaign.configurations[static_cast<std::size_t>(configuration)];
+    twin_spec.faults.clear();
+}
+
 /// Sets `r.twin` (STATISTICS.md "Twin") where no simulation is needed: the run itself
 /// when no fault acts in its configuration, the no-fault stratum's run in stratified
 /// mode (read back with the records), or nothing when the run does not need one. True
-/// when the twin must be simulated: `twin_spec` is then its run (the faults removed).
-bool twin_without_simulation(const CampaignContext& context, const SampledRun& sampled, RunRecord& r,
-                             RunSpec& twin_spec) {
+/// when the twin must be simulated: `twin_spec` is then its run (twin_spec_of).
+bool twin_needs_simulation(const CampaignContext& context, const SampledRun& sampled, RunRecord& r,
+                           RunSpec& twin_spec) {
     TwinOutcome& twin = r.twin;
     twin = {};
     if (!has_active_fault(context.campaign, r)) {
@@ -76,9 +83,7 @@ bool twin_without_simulation(const CampaignContext& context, const SampledRun& s
         twin.source = TwinSource::no_fault_stratum;
         return false;
     }
-    twin_spec = sampled.spec;
-    twin_spec.configuration = context.campaign.configurations[static_cast<std::size_t>(r.configuration)];
-    twin_spec.faults.clear();
+    twin_spec_of(context, sampled, r.configuration, twin_spec);
     return needs_simulated_twin(context.campaign, r, stop_distance_lower_bound_m(prepare_plant(twin_spec)));
 }
 
@@ -107,7 +112,7 @@ struct BlockWork {
     const EngineOptions& options;
     long first, last;                    ///< progress units [first, last) (record_layout.h)
     long range_first;                    ///< where the engine's range begins, in units
-    std::vector<long> block_items;       ///< items of strata [0, s] in the block, cumulative
+    std::vector<long> block_items{};     ///< items of strata [0, s] in the block, cumulative
     std::atomic<long> next{0};           ///< the next item index in the block
     std::atomic<long> landings{0};       ///< landings integrated (twins included)
     std::atomic<long>& items_done;
@@ -115,7 +120,7 @@ struct BlockWork {
     long items_total;
     /// True when the simulated records of (stratum, run) were finished by an earlier attempt
     /// (`record` and `buffer`, of the item's records' length, are scratch).
-    std::function<bool(int stratum, long run, RunRecord& record, std::span<double> buffer)> already_done;
+    std::function<bool(int stratum, long run, RunRecord& record, std::span<double> buffer)> already_done{};
     std::function<double()> elapsed;
 
     /// The (stratum, run) of the block's i-th item.
@@ -162,8 +167,7 @@ public:
             slot.item = item;
             slot.configuration = configuration;
             slot.twin = true;
-            RunRecord& record = items_[static_cast<std::size_t>(item)].records[static_cast<std::size_t>(configuration)];
-            twin_without_simulation(work_.context, items_[static_cast<std::size_t>(item)].sampled, record, slot.twin_spec);
+            twin_spec_of(work_.context, items_[static_cast<std::size_t>(item)].sampled, configuration, slot.twin_spec);
             slot.run.start(slot.twin_spec, slot.twin_spec.configuration, period_s);
         } else {
             if (current_ < 0 || next_configuration_ == configurations_) {
@@ -195,7 +199,7 @@ public:
         } else {
             fill_record(item.sampled, item.stratum, item.run, slot.configuration,
                         RunOutcome{result, slot.run.monitor_trip_time_s()}, record);
-            if (twin_without_simulation(work_.context, item.sampled, record, slot.twin_spec)) {
+            if (twin_needs_simulation(work_.context, item.sampled, record, slot.twin_spec)) {
                 twins_waiting_.emplace_back(slot.item, slot.configuration);
                 return;
             }
@@ -323,7 +327,7 @@ long fill_reused_records(const CampaignContext& context, RecordStore& store, lon
                     continue;
                 }
                 fill_record(sampled, stratum, run, c, RunOutcome{source.landing, source.monitor_trip_time_s}, record);
-                twin_without_simulation(context, sampled, record, unused);
+                twin_needs_simulation(context, sampled, record, unused);
                 context.codec.encode(record, slot);
                 store.write(layout.slot(stratum, run, c), slot);
             }
@@ -395,8 +399,16 @@ EngineResult run_campaign(const Campaign& campaign, RecordStore& store, const En
     const int width = options.lane_width > 0 ? options.lane_width : widest_lane_width();
     for (long first = begin; first < end; first += block) {
         const long last = std::min(first + block, end);
-        BlockWork work{context, store, options, first, last, begin, {}, {}, {}, items_done, overruns, items_total, {},
-                       elapsed};
+        BlockWork work{.context = context,
+                       .store = store,
+                       .options = options,
+                       .first = first,
+                       .last = last,
+                       .range_first = begin,
+                       .items_done = items_done,
+                       .overruns = overruns,
+                       .items_total = items_total,
+                       .elapsed = elapsed};
         for (int s = 0; s < layout.strata(); ++s)
             work.block_items.push_back((s == 0 ? 0 : work.block_items.back()) + layout.runs_within(s, last) -
                                        layout.runs_within(s, first));
@@ -446,7 +458,7 @@ RunRecord replay_run(const Campaign& campaign, int stratum, long run, int config
     RunRecord record;
     fill_record(sampled, stratum, run, configuration, outcome, record);
     RunSpec twin_spec;
-    if (twin_without_simulation(context, sampled, record, twin_spec))
+    if (twin_needs_simulation(context, sampled, record, twin_spec))
         set_simulated_twin(record, simulate_run(twin_spec, context.design, context.settings, workspace).landing);
     if (record.twin.source != TwinSource::no_fault_stratum) return record;
     const RunRecord twin = replay_run(campaign, 0, run, configuration);

@@ -4,8 +4,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
+
+#include "text.h"
 
 namespace isbs {
 
@@ -36,11 +37,7 @@ MemoryLimit available_memory() {
     return limit;
 }
 
-std::string gigabytes_text(double bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
-    return text;
-}
+std::string gigabytes_text(double bytes) { return significant_text(bytes / 1e9, 3) + " GB"; }
 
 void check_fits_in_memory(const InputLocation& where, const std::string& what, double needed_bytes,
                           const std::string& remedy) {

@@ -39,13 +39,10 @@ public:
     /// Draws run `run` of `stratum` into `out` (reusing its storage).
     void sample(const Stratum& stratum, long run, SampledRun& out) const;
 
-    /// The probability a fault is drawn with in this campaign's mode (q_i; p_i outside importance mode).
-    double sampling_probability(std::size_t fault) const { return sampling_probability_[fault]; }
-
 private:
     const Campaign& campaign_;
     RunUniforms uniforms_;
-    std::vector<double> sampling_probability_;
+    std::vector<double> sampling_probability_;  ///< per fault: q_i in importance mode, p_i otherwise
 };
 
 }  // namespace isbs

@@ -2,7 +2,7 @@
 // set (core/CMakeLists.txt) into namespace isbs::lanes_wW. Everything here that
 // touches a vector is a template over lanes::Vec<W> or lives in that namespace, so no
 // code compiled for this instruction set can be picked by the linker for another
-// (tests/check_lane_kernel_symbols.sh checks the object file).
+// (tests/check_lane_kernels.sh checks the object file).
 
 #include "lane_kernel.h"
 

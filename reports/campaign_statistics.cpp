@@ -134,7 +134,7 @@ CriterionResult evaluate_index(const Campaign& campaign, const ConfigurationStat
 CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,
                          const ConfigurationStatistics& stats,
                          const Criterion& criterion) {
-    CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true, "", std::nullopt};
+    CriterionResult result{.criterion = &criterion, .configuration = stats.configuration};
     const Metric& m = criterion.metric;
     const bool no_fault = criterion.stratum == "no-fault";
     const double per = criterion.per == CriterionPer::flight_hour ? 1.0 / campaign.flight_hours : 1.0;

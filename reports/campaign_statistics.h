@@ -110,15 +110,15 @@ struct PairedComparison {
 };
 
 struct CriterionResult {
-    const Criterion* criterion;
-    Configuration configuration;
-    double value;             ///< the metric (per landing or per flight hour)
-    std::optional<double> bound;  ///< the interval bound compared with the limit (probabilities)
-    bool holds;
-    std::string undefined;    ///< why the value is undefined (then it fails), e.g. "no runs in stratum no-fault"
+    const Criterion* criterion = nullptr;
+    Configuration configuration = Configuration::isbs;
+    double value = 0.0;       ///< the metric (per landing or per flight hour)
+    std::optional<double> bound{};  ///< the interval bound compared with the limit (probabilities)
+    bool holds = true;
+    std::string undefined{};  ///< why the value is undefined (then it fails), e.g. "no runs in stratum no-fault"
     /// A subset estimate's CoV δ: `value` is then P̂ and `bound` the P̂ (1 ± 2δ) compared
     /// (subset_statistics.h), an estimate's margin and not a confidence bound.
-    std::optional<double> cov;
+    std::optional<double> cov{};
 };
 
 struct CampaignStatistics {

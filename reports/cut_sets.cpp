@@ -23,17 +23,17 @@ FailureCutSets failure_cut_sets(const Campaign& campaign, const std::vector<Stra
         if (c.trials == 0 || c.weight == 0.0) continue;
         const double rate = static_cast<double>(c.events) / static_cast<double>(c.trials);
         const Interval ci = clopper_pearson(c.events, c.trials, campaign.confidence);
-        CutSet cut{c.mask,
-                   combination_label(campaign, c.mask),
-                   c.weight,
-                   c.events,
-                   c.trials,
-                   {rate, ci.low, ci.high, campaign.confidence, c.events, c.trials, "Clopper-Pearson", {}, {}},
-                   c.weight * rate,
-                   bound.stratum_bounds[i].high,
-                   c.weight * bound.stratum_bounds[i].high,
-                   0.0,
-                   true};
+        CutSet cut{.mask = c.mask,
+                   .label = combination_label(campaign, c.mask),
+                   .weight = c.weight,
+                   .events = c.events,
+                   .trials = c.trials,
+                   .conditional = {rate, ci.low, ci.high, campaign.confidence, c.events, c.trials, "Clopper-Pearson", {}, {}},
+                   .contribution = c.weight * rate,
+                   .upper_conditional = bound.stratum_bounds[i].high,
+                   .upper_contribution = c.weight * bound.stratum_bounds[i].high,
+                   .cumulative_share = 0.0,
+                   .minimal = true};
         result.combinations.push_back(std::move(cut));
     }
     std::stable_sort(result.combinations.begin(), result.combinations.end(), [](const CutSet& a, const CutSet& b) {

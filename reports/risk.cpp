@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "text.h"
 
 namespace isbs {
 
@@ -42,8 +43,7 @@ std::vector<HazardClass> hazard_classification(const Campaign& campaign, const s
         h.holds = h.upper_per_flight_hour <= band;
         return h;
     };
-    char factor[16];
-    std::snprintf(factor, sizeof factor, "%g", campaign.major_factor);
+    const std::string factor = significant_text(campaign.major_factor, 6);
     return {
         classify("catastrophic", "overrun of the runway available that the fault-free twin does not have", 1e-9,
                  Attribution::overrun),

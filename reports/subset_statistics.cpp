@@ -7,7 +7,7 @@ namespace isbs {
 namespace {
 
 CriterionResult evaluate(const ConfigurationStatistics& stats, const Criterion& criterion) {
-    CriterionResult result{&criterion, stats.configuration, 0.0, std::nullopt, true, "", std::nullopt};
+    CriterionResult result{.criterion = &criterion, .configuration = stats.configuration};
     if (criterion.metric.info->kind == MetricKind::count) {
         result.value = static_cast<double>(stats.numerical_failures);
         if (criterion.max) result.holds = result.holds && result.value <= *criterion.max;

@@ -12,6 +12,8 @@
 #include <optional>
 #include <utility>
 
+#include "text.h"
+
 namespace isbs {
 namespace svg_detail {
 namespace {
@@ -261,9 +263,7 @@ std::string tick_label(double value) {
     if (value == 0.0) return "0";
     const double magnitude = std::fabs(value);
     if (magnitude < 1e-4 || magnitude >= 1e6) return svg_detail::scientific_label(value);
-    std::array<char, 64> buffer{};
-    char* end = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::general, 12).ptr;
-    return std::string(buffer.data(), end);
+    return significant_text(value, 12);
 }
 
 }  // namespace isbs
