@@ -14,7 +14,8 @@
 # end its SECONDS. Each corpus grows in build-fuzz/corpus/TARGET; findings (crash-*,
 # leak-*, timeout-*, oom-*) land in build-fuzz/findings/TARGET/, the log in
 # build-fuzz/logs/TARGET.log (its last "#N:" line counts the executions). Ends with one
-# line per target, executions and findings; exits 1 when a target found something.
+# line per target, its executions and this run's findings; exits 1 when a target found
+# something.
 # Usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,10 +41,11 @@ status=0
 summary=()
 for target in "${targets[@]}"; do
   log=build-fuzz/logs/$target.log
+  started=$(date +%s)
   build-fuzz/fuzz/"$target" ${options[$target]} -fork=1 -ignore_crashes=1 -max_total_time="$seconds" \
       -max_len=262144 -timeout=10 -rss_limit_mb=4096 -artifact_prefix="build-fuzz/findings/$target/" "$corpus/$target" > "$log" 2>&1 || status=1
   executions=$(grep -o '^#[0-9]*' "$log" | tail -n 1 | tr -d '#')
-  summary+=("$target: ${executions:-0} executions, $(find "build-fuzz/findings/$target" -type f | wc -l) findings")
+  summary+=("$target: ${executions:-0} executions, $(find "build-fuzz/findings/$target" -type f -newermt "@$started" | wc -l) new findings")
 done
 printf '%s\n' "${summary[@]}"
 exit "$status"
