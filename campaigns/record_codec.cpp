@@ -103,6 +103,7 @@ RecordCodec::Slot RecordCodec::decode(std::span<const double> slot, RunRecord& r
             case ResultField::Values::optional_finite: valid = std::isfinite(v) || std::isnan(v); break;
             case ResultField::Values::flag: valid = v == 0.0 || v == 1.0; break;
             case ResultField::Values::status: valid = integer_in(v, 0, static_cast<double>(LandingStatus::overrun)); break;
+            case ResultField::Values::count: valid = integer_in(v, 0, 9e15); break;
         }
         if (!valid) return corrupt(field.name, "a value no run produces");
         field.set(record, v);

@@ -49,7 +49,7 @@ const std::array kFields = {
     ISBS_RESULT("pump_torque_max_nm", pump_torque_max_nm, finite),
     ISBS_OPTIONAL_RESULT("accumulator_supply_speed_mps", accumulator_supply_speed_mps),
     ISBS_RESULT("pump_energy_j", pump_energy_j, finite),
-    ISBS_RESULT("integrator_steps", integrator.accepted_steps, finite),
+    ISBS_RESULT("integrator_steps", integrator.accepted_steps, count),
     ResultField{"monitor_trip_time_s", [](const RunRecord& r) { return from_optional(r.monitor_trip_time_s); },
                 [](RunRecord& r, double v) { r.monitor_trip_time_s = to_optional(v); },
                 ResultField::Values::optional_finite},

@@ -54,7 +54,8 @@ struct RunRecord {
 /// A per-run result field: its column name, how to read and write it as a double,
 /// and which values a record may hold in it.
 struct ResultField {
-    enum class Values { finite, optional_finite, flag, status };  ///< optional: NaN is null
+    /// optional: NaN is null; count: a whole number in [0, 9e15] (cast to an integer only then)
+    enum class Values { finite, optional_finite, flag, status, count };
     std::string_view name;
     double (*get)(const RunRecord&);
     void (*set)(RunRecord&, double);

@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -46,13 +47,17 @@ void flip_bit(const std::string& file, std::size_t record_length, std::size_t re
 
 /// Where the fields of a record are (run_record.cpp's layout).
 struct Layout {
-    std::size_t length, run, stratum, weight, status, stop_distance;
+    std::size_t length, run, stratum, weight, status, stop_distance, integrator_steps;
 };
 
 Layout layout_of(const Campaign& campaign) {
     const std::size_t status = 4 + campaign.inputs.size() + 6 * campaign.faults.size();
     // run, stratum, configuration, weight, inputs, faults; then status, stopped, stop_time_s, stop_distance_m
-    return {RecordCodec(campaign).length(), 0, 1, 3, status, status + 3};
+    const auto fields = result_fields();
+    const auto steps = static_cast<std::size_t>(
+        std::find_if(fields.begin(), fields.end(), [](const ResultField& f) { return f.name == "integrator_steps"; }) -
+        fields.begin());
+    return {RecordCodec(campaign).length(), 0, 1, 3, status, status + 3, status + steps};
 }
 
 }  // namespace
@@ -79,6 +84,13 @@ TEST_CASE("merge names a corrupted shard record, field by field, and writes noth
         {"stop distance NaN", [&](auto& f) { overwrite(f, l.length, record, l.stop_distance, nan); },
          "stop_distance_m: a value no run produces"},
         {"run -5", [&](auto& f) { overwrite(f, l.length, record, l.run, -5); }, "run: not a run index"},
+        // The fuzzer's finding: a step count outside long's range was cast before any check (undefined behaviour).
+        {"integrator steps -2.26e279", [&](auto& f) { overwrite(f, l.length, record, l.integrator_steps, -2.26125e279); },
+         "integrator_steps: a value no run produces"},
+        {"integrator steps NaN", [&](auto& f) { overwrite(f, l.length, record, l.integrator_steps, nan); },
+         "integrator_steps: a value no run produces"},
+        {"integrator steps 2.5", [&](auto& f) { overwrite(f, l.length, record, l.integrator_steps, 2.5); },
+         "integrator_steps: a value no run produces"},
         {"weight NaN", [&](auto& f) { overwrite(f, l.length, record, l.weight, nan); }, "weight: not a positive finite"},
         {"mass inf", [&](auto& f) { overwrite(f, l.length, record, 4, inf); }, "input 1: not finite"},
         {"stratum 99", [&](auto& f) { overwrite(f, l.length, record, l.stratum, 99); }, "stratum: another stratum"},
