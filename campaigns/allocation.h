@@ -1,5 +1,5 @@
 #pragma once
-// How many runs each stratum gets (STATISTICS.md "Stratified by fault combination").
+// How many runs each stratum gets (docs/statistics.md, "Run allocation for a target").
 //
 // allocation = "equal": `runs` in every stratum. allocation = "target": the fewest runs
 // in total such that, if no attributable event occurs, the failure risk's Bonferroni

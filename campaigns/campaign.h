@@ -1,7 +1,8 @@
 #pragma once
-// A campaign as validated data (FAULTS.md §4): the scenario and configurations, how
-// many landings, the uncertain inputs, the faults with their probabilities, onsets
-// and severities, the runway available, the estimation mode and the criteria.
+// A campaign as validated data (docs/faults.md, "Campaigns"; its keys in
+// campaigns/README.md): the scenario and configurations, how many landings, the
+// uncertain inputs, the faults with their probabilities, onsets and severities,
+// the runway available, the estimation mode and the criteria.
 
 #include <optional>
 #include <string>

@@ -60,7 +60,7 @@ struct CampaignContext {
     }
 };
 
-/// Sets `r.twin` (STATISTICS.md "Twin") where no simulation is needed: the run itself
+/// Sets `r.twin` (docs/faults.md, "Twins and attributable outcomes") where no simulation is needed: the run itself
 /// when no fault acts in its configuration, the no-fault stratum's run in stratified
 /// mode (read back with the records), or nothing when the run does not need one. True
 /// when the twin must be simulated: `twin_spec` is then its run (the faults removed).

@@ -27,7 +27,7 @@ enum class MetricIndex { first, total };
 /// A probability's event.
 enum class MetricEvent { overrun, attributable_overrun };
 
-/// The fault combinations a probability counts its event in (STATISTICS.md).
+/// The fault combinations a probability counts its event in (docs/statistics.md, "The one estimator of P(event)").
 enum class MetricScope {
     every,     ///< all runs (narrowed to no-fault by `stratum = "no-fault"`)
     acting,    ///< at least one fault that acts in the configuration: the failure risk

@@ -1,6 +1,6 @@
 #pragma once
-// What a run's outcome means for the campaign (STATISTICS.md "Performance risk and
-// failure risk"): overrun or not, and whether its faults *caused* it — compared with
+// What a run's outcome means for the campaign (docs/faults.md, "Twins and
+// attributable outcomes"): overrun or not, and whether its faults *caused* it — compared with
 // its twin, the same landing (same inputs, same configuration) without any fault.
 
 #include "campaign.h"

@@ -23,7 +23,7 @@ struct FaultDraw {
     double mode_value = 0.0;
 };
 
-/// Where a run's fault-free twin comes from (STATISTICS.md "Twin").
+/// Where a run's fault-free twin comes from (docs/faults.md, "Twins and attributable outcomes").
 enum class TwinSource {
     not_needed,        ///< faulty, but provably neither an attributable overrun nor major: not simulated
     self,              ///< no fault acts in this configuration: the run is its own twin

@@ -1,5 +1,6 @@
 #pragma once
-// Fault-combination strata (STATISTICS.md "Stratified by fault combination").
+// Fault-combination strata (docs/faults.md, "Strata"; docs/statistics.md,
+// "Stratified (Bonferroni)").
 // Stratified mode enumerates every combination of at most max_order faults; a
 // stratum forces its faults present and the others absent, and its weight is the
 // exact probability of that combination and no other. Plain Monte Carlo and

@@ -1,5 +1,5 @@
 #pragma once
-// mode = "subset" (STATISTICS.md "Subset simulation"): P(stop distance > runway, no
+// mode = "subset" (docs/statistics.md, "Subset simulation"): P(stop distance > runway, no
 // fault) by subset simulation (subset_simulation.h), one run per configuration. Each
 // campaign input is one standard normal coordinate z_j, taken to its own distribution
 // through u_j = Φ(z_j) = ½ erfc(−z_j / √2) and its quantile function (set_input; the

@@ -1,4 +1,4 @@
-// `isbs size`: the paper's sizing method (MODEL.md §8) applied to a scenario.
+// `isbs size`: the paper's sizing method (docs/model.md §11) applied to a scenario.
 
 #include <iomanip>
 #include <iostream>

@@ -1,5 +1,5 @@
 #pragma once
-// The anti-skid controller (MODEL.md §6): feedback linearisation of the slip
+// The anti-skid controller (docs/model.md §6): feedback linearisation of the slip
 // dynamics plus LQR on [z, e], discrete at T_s with zero-order hold.
 //
 // It holds its own *nominal* copy of the parameters (the scenario's, never the

@@ -1,5 +1,5 @@
 #pragma once
-// The ISBS hydraulic component laws (MODEL.md §3–4), each a pure function of
+// The ISBS hydraulic component laws (docs/model.md §3–4), each a pure function of
 // parameters and pressures. SI units: Pa, m³/s, N·m. Generic over the number type
 // (a double or SIMD lanes, lanes.h) and the parameter struct (Parameters or
 // PlantOf<T>), so that the plant, its Jacobian, the metrics and the tests share one law.
@@ -111,7 +111,7 @@ inline T brake_capacitance_m3ppa(const P& p, const T& brake_pa, T* slope = nullp
     return act.volume_m3 / p.fluid.bulk_modulus_pa + act.compliance_m3ppa + clearance_share * gap;
 }
 
-/// Backup motor pump (FAULTS.md §3): Q = min(Q_max, η P_max / max(p_s, p_floor)) · ε_ss(p_s) [m³/s],
+/// Backup motor pump (docs/model.md §5): Q = min(Q_max, η P_max / max(p_s, p_floor)) · ε_ss(p_s) [m³/s],
 /// power-limited and destroked by the same compensator law as the ISBS pump; `slope` receives dQ/dp_s.
 template <class R, class T>
 inline T motor_flow_m3ps(const MotorSourceOf<R>& motor, const PumpOf<R>& pump, const R& pressure_floor_pa,
@@ -127,7 +127,7 @@ inline T motor_flow_m3ps(const MotorSourceOf<R>& motor, const PumpOf<R>& pump, c
     return limited * destroke;
 }
 
-/// Central hydraulic line (FAULTS.md §3): Q = K_line max(0, sqrt_ε(p_central − p_s)) [m³/s];
+/// Central hydraulic line (docs/model.md §5): Q = K_line max(0, sqrt_ε(p_central − p_s)) [m³/s];
 /// `slope` receives dQ/dp_s.
 template <class R, class T>
 inline T central_flow_m3ps(const CentralSourceOf<R>& central, const R& eps_pa, const T& supply_pa,

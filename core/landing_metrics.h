@@ -1,5 +1,5 @@
 #pragma once
-// Per-landing metrics sampled at controller ticks (MODEL.md §9 definitions).
+// Per-landing metrics sampled at controller ticks (docs/model.md §8 defines them).
 
 #include <vector>
 

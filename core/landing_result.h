@@ -1,6 +1,6 @@
 #pragma once
 // The outcome of one landing roll: the per-landing numbers every report, table and
-// `isbs simulate --json` show (MODEL.md §9 defines them).
+// `isbs simulate --json` show (docs/model.md §8 defines them).
 
 #include <optional>
 #include <string_view>

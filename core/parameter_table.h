@@ -1,5 +1,5 @@
 #pragma once
-// The one parameter table (MODEL.md §7): key, unit, default, allowed range and a
+// The one parameter table (docs/parameters.md): key, unit, default, allowed range and a
 // one-line doc for every parameter. It drives defaults, validation, `--set`
 // overrides, scenario files, campaign inputs, `isbs params` and the docs.
 

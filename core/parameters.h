@@ -1,5 +1,5 @@
 #pragma once
-// The model's parameters as plain data, SI units (MODEL.md §7).
+// The model's parameters as plain data, SI units (docs/parameters.md).
 //
 // Field values come only from the parameter table (parameter_table.h): the
 // table's defaults, then a scenario file, then `--set` overrides. Nothing else in
@@ -138,7 +138,7 @@ struct RunParameters {
     double runway_friction_factor;
 };
 
-/// The supply-pressure monitor of the redundancy configurations (FAULTS.md §3).
+/// The supply-pressure monitor of the redundancy configurations (docs/faults.md, "Redundancy configurations").
 struct MonitorParameters {
     double low_pressure_pa;            ///< trips when p_s stays below this
     double detect_time_s;              ///< ... for this long
@@ -146,7 +146,7 @@ struct MonitorParameters {
     double min_speed_mps;              ///< ... and only at sensed speeds from this up
 };
 
-/// A motor-driven backup pump's sizing (aux or backup motor, FAULTS.md §3).
+/// A motor-driven backup pump's sizing (aux or backup motor, docs/faults.md, "Redundancy configurations").
 struct MotorParameters {
     double power_max_w;
     double flow_max_m3ps;
@@ -175,14 +175,14 @@ struct CentralParameters {
     double line_gain_m3pssqrtpa;
 };
 
-/// Thresholds that define the reported per-landing metrics (MODEL.md §9).
+/// Thresholds that define the reported per-landing metrics (docs/model.md §8).
 struct MetricParameters {
     double lock_slip;                  ///< a wheel counts as locked at slip ≥ this
     double accumulator_supply_max_speed_mps;
     double accumulator_supply_pressure_pa;
 };
 
-/// The design case of the sizing method (MODEL.md §8, paper §3).
+/// The design case of the sizing method (docs/model.md §11, paper §3).
 struct SizingParameters {
     double stop_time_s;                ///< T of the uniform deceleration from v0
     double brake_flow_m3ps;            ///< rated (mean) brake-actuator flow Q_b

@@ -1,5 +1,5 @@
 #pragma once
-// The plant: aircraft taxiing, tyre, brake and ISBS hydraulics (MODEL.md §2–4)
+// The plant: aircraft taxiing, tyre, brake and ISBS hydraulics (docs/model.md §2–4)
 // as one pure function from (parameters, state, held inputs) to state rates, and
 // its Jacobian in closed form. Written once, generic over the number type T: a
 // double for one landing, SIMD lanes (lanes.h) for W landings at once.
@@ -286,7 +286,7 @@ inline PlantOutputs plant_outputs(const Parameters& p, const State& y, const Pla
     return out;
 }
 
-/// The state at touchdown (MODEL.md §1).
+/// The state at touchdown (docs/model.md §1).
 State initial_state(const Parameters& p);
 
 /// A characteristic magnitude of each state, for error weights and Jacobian increments.

@@ -1,5 +1,5 @@
 #pragma once
-// The ISBS sizing method (MODEL.md §8, paper §3 Eqs. 1–4): pump displacement and
+// The ISBS sizing method (docs/model.md §11, paper §3 Eqs. 1–4): pump displacement and
 // accumulator volume for a parameter set, under uniform deceleration from v0 to 0
 // in T, ω(t) = ω0 (1 − t/T).
 

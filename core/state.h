@@ -1,5 +1,5 @@
 #pragma once
-// The continuous state of one landing roll (MODEL.md §1), SI units.
+// The continuous state of one landing roll (docs/model.md §1), SI units.
 
 #include <array>
 

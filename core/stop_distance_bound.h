@@ -1,6 +1,6 @@
 #pragma once
 // A kinematic lower bound on a landing's stop distance, from the aircraft and the
-// runway alone (MODEL.md §2): no brake, valve or fault can make the tyre force
+// runway alone (docs/model.md §2): no brake, valve or fault can make the tyre force
 // exceed the runway's peak friction, |μ(s)| ≤ |D|, on a load F_v ≤ F_max (M g, or
 // the fixed bench load), so with k = ½ ρ C_D S
 //     M dv/dt ≥ −(|D| F_max + k v²)

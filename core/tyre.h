@@ -1,5 +1,5 @@
 #pragma once
-// Tyre–runway friction (MODEL.md §2): the magic formula, shared by the plant and
+// Tyre–runway friction (docs/model.md §2): the magic formula, shared by the plant and
 // the controller's nominal model. Each law is generic over the number type (a
 // double, or SIMD lanes of W landings: lanes.h) and over the parameter struct
 // (Parameters or PlantOf<T>, which name their fields alike).

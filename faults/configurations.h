@@ -1,5 +1,5 @@
 #pragma once
-// Redundancy configurations (FAULTS.md §3, paper Figs. 2–5): which backup source
+// Redundancy configurations (docs/faults.md, "Redundancy configurations"; paper Figs. 2–5): which backup source
 // backs the ISBS pump up, and from when.
 
 #include <span>

@@ -34,7 +34,7 @@ constexpr std::array<SensorModeInfo, 2> kGroundModes = {
     SensorModeInfo{"scale", scaled, "-", -1, 10, "v_m = v (1 + value)"},
 };
 
-/// The effects, one per fault (FAULTS.md §1).
+/// The effects, one per fault (docs/faults.md, "The fault catalogue").
 constexpr FaultEffect kNoPumpDrive{.edit_modifiers = [](PlantModifiers& m, const FaultSpec&) { m.pump_drive_intact = false; }};
 constexpr FaultEffect kWornPump{
     .edit_plant = [](Parameters& p, const FaultSpec& f) { p.pump.eta_volumetric *= 1.0 - f.severity[0]; }};

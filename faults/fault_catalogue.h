@@ -1,5 +1,5 @@
 #pragma once
-// The fault catalogue (FAULTS.md §1) as typed data: every fault the plant can
+// The fault catalogue (docs/faults.md, "The fault catalogue") as typed data: every fault the plant can
 // suffer, with its severity parameters (unit, default, allowed range), its doc and
 // its effect on a landing. A fault is one row here: the injector (fault_injector.h)
 // and the run (run.h) apply the rows' effects and name no fault themselves.
@@ -37,7 +37,7 @@ struct SeverityInfo {
     std::string_view doc;
 };
 
-/// How a faulty sensor reads (FAULTS.md §1), e.g. reading + value, reading · (1 + value),
+/// How a faulty sensor reads (docs/faults.md, "The fault catalogue"), e.g. reading + value, reading · (1 + value),
 /// the last reading before the onset, or 0; `value_unit` empty when the mode takes no value.
 struct SensorModeInfo {
     std::string_view name;
@@ -83,7 +83,7 @@ const FaultInfo& fault_info(FaultKind kind);
 const FaultInfo* find_fault(std::string_view id);
 
 /// False when the fault breaks a component the configuration does not have: it is
-/// inert there, and a landing with it is its own fault-free twin (STATISTICS.md).
+/// inert there, and a landing with it is its own fault-free twin (docs/faults.md, "Twins and attributable outcomes").
 bool fault_acts_in(FaultKind kind, Configuration configuration);
 
 /// The ids, comma-separated, for error messages.

@@ -8,7 +8,7 @@ namespace isbs {
 namespace {
 
 // The shapes (B, C, E) are the usual published dry/wet/snow/ice sets; the peak D is
-// scaled so that dry matches the paper's calibration (MODEL.md §7).
+// scaled so that dry matches the paper's calibration (docs/faults.md, "Runway conditions").
 constexpr std::array kConditions = {
     RunwayCondition{"dry", {10, 1.9, 0.232, 0.97}, "dry runway (the paper's calibration)"},
     RunwayCondition{"wet", {12, 2.3, 0.16, 1.0}, "wet runway"},

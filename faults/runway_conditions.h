@@ -1,5 +1,5 @@
 #pragma once
-// Runway conditions (FAULTS.md §2): each sets the plant's magic-formula
+// Runway conditions (docs/faults.md, "Runway conditions"): each sets the plant's magic-formula
 // coefficients; the controller keeps assuming the scenario's nominal runway.
 
 #include <span>

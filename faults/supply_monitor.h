@@ -1,5 +1,5 @@
 #pragma once
-// The supply-pressure monitor (FAULTS.md §3). Armed from monitor.t_arm after
+// The supply-pressure monitor (docs/faults.md, "Redundancy configurations"). Armed from monitor.t_arm after
 // braking starts and only while the sensed ground speed is ≥ monitor.v_min; while
 // armed, p_s < monitor.p_low at every tick for monitor.t_detect declares the ISBS
 // source lost — once, for the rest of the landing. Its pressure sensor is healthy.

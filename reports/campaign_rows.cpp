@@ -136,7 +136,7 @@ ProbabilityEstimate EventTally::estimate(double confidence) const {
         return e;
     }
     // Stratified, or importance sampling grouped by fault combination: Σ w_s k_s / n_s
-    // with Bonferroni-combined Clopper–Pearson bounds (STATISTICS.md).
+    // with Bonferroni-combined Clopper–Pearson bounds (docs/statistics.md, "Stratified (Bonferroni)").
     const StratifiedEstimate estimate = combination_estimate(campaign_, counts(), scope_, confidence);
     e.probability = estimate.estimate;
     e.ci_low = estimate.low;

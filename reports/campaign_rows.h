@@ -1,7 +1,7 @@
 #pragma once
 // The per-run values the campaign statistics need, read once from the checkpoint in
 // index order, and the one estimator of P(event) that every probability in the
-// reports goes through (STATISTICS.md): Clopper–Pearson in plain Monte Carlo; the
+// reports goes through (docs/statistics.md): Clopper–Pearson in plain Monte Carlo; the
 // Bonferroni-combined stratified bound over strata (stratified mode) or over fault
 // combinations (importance sampling), plus the mass of the combinations in scope
 // that were never sampled.

@@ -1,6 +1,6 @@
 #pragma once
-// The statistics of a finished campaign, per configuration (FAULTS.md §5,
-// STATISTICS.md): stop-distance and brake-pressure distributions, overrun,
+// The statistics of a finished campaign, per configuration
+// (docs/statistics.md): stop-distance and brake-pressure distributions, overrun,
 // performance-risk and failure-risk probabilities with valid intervals, the per-fault
 // breakdown, the strata, paired comparisons between configurations, and the
 // criteria. Everything is reduced in run-index order, so it never depends on the

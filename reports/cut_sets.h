@@ -1,5 +1,5 @@
 #pragma once
-// The physics-derived cut sets of the failure condition (STATISTICS.md "Cut sets"):
+// The physics-derived cut sets of the failure condition (docs/statistics.md, "Cut sets and fault trees"):
 // for one configuration, the fault combinations whose runs had attributable
 // overruns, ranked by their contribution w_s k_s / n_s to the failure risk, each with
 // P(attributable overrun | combination) and its exact interval. Every combination in

@@ -1,7 +1,7 @@
 #pragma once
 // fault_trees.xml: the cut sets of every configuration as Open-PSA Model Exchange
-// Format fault trees (the input format of SCRAM and other PRA tools; STATISTICS.md
-// "Cut sets"). Per configuration two trees: the estimate, whose top event by the
+// Format fault trees (the input format of SCRAM and other PRA tools; docs/statistics.md,
+// "Cut sets and fault trees"). Per configuration two trees: the estimate, whose top event by the
 // rare-event sum is the failure risk P(attributable overrun), and the upper bound.
 // Each tree's top gate is an OR of one AND per fault combination, holding the
 // faults' basic events (shared by all trees, probability = the campaign's per

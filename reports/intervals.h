@@ -1,6 +1,6 @@
 #pragma once
 // Probability estimates and their confidence intervals for campaign reports
-// (STATISTICS.md). Every interval is valid: it covers the truth with probability
+// (docs/statistics.md). Every interval is valid: it covers the truth with probability
 // ≥ the stated confidence, also when no event was seen.
 //
 // Conventions of the whole module (quantiles.h too):
@@ -50,7 +50,7 @@ struct StratifiedEstimate {
     std::vector<Interval> stratum_bounds;
 };
 
-/// Stratified estimate with a Bonferroni interval (STATISTICS.md "Stratified").
+/// Stratified estimate with a Bonferroni interval (docs/statistics.md, "Stratified (Bonferroni)").
 /// A stratum *counts* when w_s > 0 and n_s > 0; with m counting strata, each gets
 /// its Clopper–Pearson bounds [L_s, U_s] at level α/m. By the union bound all m
 /// cover their rates at once with probability ≥ 1 − α, and then low ≤ P ≤ high

@@ -1,6 +1,6 @@
 #pragma once
 // Percentiles, their distribution-free intervals, and means/standard deviations of
-// per-run values (STATISTICS.md "Quantiles and exceedance"). Conventions as in
+// per-run values (docs/statistics.md, "Distributions, quantiles and censoring"). Conventions as in
 // intervals.h: bad arguments throw std::invalid_argument (also unsorted input or
 // a NaN where sorted values are required), undefined statistics are NaN, bounds the
 // data cannot give are ±∞, sums run in index order.

@@ -1,7 +1,7 @@
 #pragma once
 // Risk views of a campaign's runs, per configuration: the exceedance curve of stop
 // distance with pointwise confidence bands, the hazard classification against the
-// airworthiness bands per flight hour (FAULTS.md §6), and the brake rules'
+// airworthiness bands per flight hour (docs/statistics.md, "Hazard classes per flight hour"), and the brake rules'
 // single-failure check (stop distance with any single failure ≤ 2× fault-free).
 
 #include <string>

@@ -1,6 +1,6 @@
 // Run allocation (campaigns/allocation.h), the record layout with runs per stratum,
 // and structural zeros: strata whose faults are inert in a configuration reuse the
-// landings of the stratum without them (STATISTICS.md "Structural zeros").
+// landings of the stratum without them (docs/faults.md, "Strata").
 
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// The failure risk is the risk the faults cause (STATISTICS.md "Performance risk and
+// The failure risk is the risk the faults cause (docs/statistics.md, "Performance risk and
 // failure risk"): known answers for attributable overruns against each run's
 // fault-free twin, structural zeros, and the importance-mode bound.
 

@@ -1,4 +1,4 @@
-// The anti-skid controller (MODEL.md §6): LQR gains from the Riccati equation,
+// The anti-skid controller (docs/model.md §6): LQR gains from the Riccati equation,
 // braking start, anti-skid cut-off, and the feedback-linearising command.
 
 #include <catch2/catch.hpp>

@@ -61,7 +61,7 @@ TEST_CASE("paper-sim energy balance closes within 0.5 %", "[analytic][energy]") 
     const double kinetic_lost_j = audit.initial_kinetic_j - audit.kinetic_j;
     CHECK(audit.initial_kinetic_j == Approx(17.9e6).epsilon(0.01));
     CHECK(work_j == Approx(kinetic_lost_j).epsilon(5e-3));
-    // The brake takes the largest share; the pump recovers a small part (MODEL.md §9).
+    // The brake takes the largest share; the pump recovers a small part (docs/model.md §12).
     for (int i = 1; i < EnergyAudit::kTerms; ++i) CHECK(audit.work_j[0] > audit.work_j[i]);
     CHECK(audit.work_j[4] < 1e-3 * kinetic_lost_j);
 }

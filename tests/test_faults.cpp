@@ -1,5 +1,5 @@
 // Every fault and runway condition acts on the plant in the right direction and by
-// a plausible amount (FAULTS.md §1–2), from its onset tick and not before.
+// a plausible amount (docs/faults.md: the catalogue and the runway conditions), from its onset tick and not before.
 
 #include <catch2/catch.hpp>
 

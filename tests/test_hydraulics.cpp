@@ -1,4 +1,4 @@
-// The component laws of MODEL.md §3–4 on their own.
+// The component laws of docs/model.md §3–4 on their own.
 
 #include <catch2/catch.hpp>
 

@@ -57,7 +57,7 @@ void check_same(const LandingResult& a, const LandingResult& b) {
 }  // namespace
 
 TEST_CASE("every lane width gives each landing the bits of the landing alone", "[lanes]") {
-    // paper-sim as MODEL.md §9 checks it (so the accuracy tests of the one-landing path
+    // paper-sim as docs/model.md §12 checks it (so the accuracy tests of the one-landing path
     // hold at every width) and paper-bench's plant (drum hold, fixed load), then 37 varied
     // runs: not a multiple of any width, so lanes refill and idle at different ticks.
     std::vector<RunSpec> runs = test::varied_runs(37);

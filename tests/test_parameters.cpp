@@ -9,7 +9,7 @@
 
 using namespace isbs;
 
-TEST_CASE("every key of MODEL.md section 7 is in the table with its reference value", "[parameters]") {
+TEST_CASE("every key of the paper-sim reference set is in the table with its reference value", "[parameters]") {
     const std::pair<const char*, double> reference[] = {
         {"env.g", 9.81}, {"env.rho", 1.225}, {"aircraft.mass", 5600}, {"aircraft.wing_area", 30},
         {"aircraft.cd", 0.09}, {"aircraft.cl", 0.30}, {"aircraft.f0", 0.010}, {"aircraft.f1", 5e-5},

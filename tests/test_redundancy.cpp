@@ -1,4 +1,4 @@
-// FAULTS.md §3: what the backup sources do after a pump shaft shear, and the
+// docs/faults.md, "Redundancy configurations": what the backup sources do after a pump shaft shear, and the
 // supply-pressure monitor.
 
 #include <catch2/catch.hpp>

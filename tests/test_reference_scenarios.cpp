@@ -1,4 +1,4 @@
-// MODEL.md §9: what the reference scenarios must reproduce, each row with its
+// docs/model.md §12: what the reference scenarios must reproduce, each row with its
 // tolerance (paper Fig. 14 simulation and Fig. 18 bench test).
 
 #include <catch2/catch.hpp>
@@ -100,6 +100,6 @@ TEST_CASE("default integrator settings give the paper-sim stop distance within 0
         simulate_landing(p, design_controller(p), reference_integrator_settings(), workspace);
     REQUIRE(reference.stopped);
     CHECK(paper_sim().stop_distance_m == Approx(reference.stop_distance_m).epsilon(1e-3));
-    // MODEL.md §9: the independent implementation converged to 1293.36 m.
+    // docs/model.md §9: an independent implementation of the model converged to 1293.36 m.
     CHECK(reference.stop_distance_m == Approx(1293.36).margin(0.05));
 }

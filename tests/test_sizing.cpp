@@ -1,4 +1,4 @@
-// The sizing method of MODEL.md §8 (paper Eqs. 1–4).
+// The sizing method of docs/model.md §11 (paper Eqs. 1–4).
 
 #include <catch2/catch.hpp>
 
