@@ -81,20 +81,32 @@ if(ISBS_WITH_MPI)
                    ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/target-allocation.toml - ${CMAKE_CURRENT_BINARY_DIR}/mpi-target)
 endif()
 
-# fault_trees.xml validates against SCRAM's Open-PSA schema and its top events equal the
-# summary's failure risk, in stratified and importance-sampling mode. The schema is a
-# reference file of the workplace (../shared/reference beside the checkout); it is
-# not copied into the project.
+# fault_trees.xml: a structural check that needs nothing outside the repository (always
+# run: well-formed, every gate and basic event defined once, every gate reachable from
+# its tree's top, probabilities in [0, 1], each top's rare-event sum equal to the
+# summary's failure risk), in stratified and importance-sampling mode; and, as a
+# second test on the same outputs, validation against SCRAM's Open-PSA schema. The
+# schema is not part of the repository: give it with -DISBS_MEF_SCHEMA=PATH, or it is
+# found beside the checkout (../shared/reference, the one optional lookup). Without
+# it, or without xmllint, CTest reports the schema test as skipped with the reason.
 find_file(ISBS_MEF_SCHEMA open-psa-mef-input.rng
-          PATHS ${PROJECT_SOURCE_DIR}/../shared/reference /work/shared/reference NO_DEFAULT_PATH
-          DOC "the Open-PSA MEF RELAX NG schema (SCRAM's share/input.rng)")
-if(NOT ISBS_MEF_SCHEMA)
-  message(WARNING "open-psa-mef-input.rng not found: the fault-tree tests will fail until ISBS_MEF_SCHEMA is set")
-  set(ISBS_MEF_SCHEMA ${PROJECT_SOURCE_DIR}/../shared/reference/open-psa-mef-input.rng)
+          PATHS ${PROJECT_SOURCE_DIR}/../shared/reference NO_DEFAULT_PATH
+          DOC "the Open-PSA MEF RELAX NG schema (SCRAM's share/input.rng); optional")
+set(isbs_mef_schema_argument "")
+if(ISBS_MEF_SCHEMA)
+  set(isbs_mef_schema_argument ${ISBS_MEF_SCHEMA})
+else()
+  message(STATUS "Open-PSA schema not found: the fault-trees-*-schema tests will be skipped (set ISBS_MEF_SCHEMA)")
 endif()
 foreach(campaign attribution attribution-importance)
   add_test(NAME fault-trees-${campaign}
-           COMMAND bash -c "$<TARGET_FILE:isbs> run ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${campaign}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${campaign} --threads 2 > /dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_trees_match_summary.py ${CMAKE_CURRENT_BINARY_DIR}/${campaign} ${ISBS_MEF_SCHEMA}")
+           COMMAND bash -c "$<TARGET_FILE:isbs> run ${CMAKE_CURRENT_SOURCE_DIR}/campaigns/${campaign}.toml --out ${CMAKE_CURRENT_BINARY_DIR}/${campaign} --threads 2 > /dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_trees_match_summary.py ${CMAKE_CURRENT_BINARY_DIR}/${campaign}")
+  set_tests_properties(fault-trees-${campaign} PROPERTIES FIXTURES_SETUP fault-trees-${campaign}-outputs)
+  add_test(NAME fault-trees-${campaign}-schema
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fault_trees_schema.py ${CMAKE_CURRENT_BINARY_DIR}/${campaign}
+                   ${isbs_mef_schema_argument})
+  set_tests_properties(fault-trees-${campaign}-schema PROPERTIES FIXTURES_REQUIRED fault-trees-${campaign}-outputs
+                                                                 SKIP_RETURN_CODE 77)
 endforeach()
 
 # The lane kernels define only their own functions and contain no fused multiply-add.
