@@ -21,7 +21,7 @@ bool LandingLane::sense(SensedSignals& sensed) {
     const double t = time_s();
     if (t < plant_.run.hold_speed_time_s) y_[kGroundSpeed] = plant_.run.touchdown_speed_mps;
 
-    metrics_.sample_state(t, y_);
+    metrics_.sample_state(t, y_, held_.modifiers.pump_drive_intact);
     const bool stopped = y_[kGroundSpeed] <= plant_.run.stop_speed_mps;
     const bool overrun = plant_.run.max_distance_m > 0 && y_[kDistance] > plant_.run.max_distance_m;
     if (stopped || overrun || t >= plant_.run.max_time_s) {
@@ -45,7 +45,7 @@ void LandingLane::command(const ControllerCommand& command) {
     held_.pressure_command_pa = command_.pressure_command_pa;
     held_.shutoff_open = command_.braking;
     held_.modifiers = modifiers;
-    metrics_.sample_command(t, y_, command_);
+    metrics_.sample_command(t, y_, command_, held_.modifiers.pump_drive_intact);
     if (observer_) observer_->on_tick({t, y_, held_, command_});
 }
 

@@ -29,24 +29,34 @@ LandingMetrics::LandingMetrics(const Parameters& plant, const MetricParameters& 
     brake_pressure_samples_.clear();
 }
 
-void LandingMetrics::sample_state(double time_s, const State& y) {
+void LandingMetrics::keep_pump_torque(const State& y) {
+    partial_.pump_torque_max_nm = std::max(partial_.pump_torque_max_nm,
+                                           pump_shaft_torque_nm(plant_.pump, y[kSwashFraction], y[kSupplyPressure]));
+}
+
+void LandingMetrics::sample_state(double time_s, const State& y, bool pump_drove_period) {
     const double p_s = y[kSupplyPressure];
     const double p_b = y[kBrakePressure];
     const double eps = y[kSwashFraction];
-    const double pump_power_w = pump_flow_m3ps(plant_.pump, eps, y[kWheelSpeed]) * p_s;
-    if (time_s > 0) partial_.pump_energy_j += 0.5 * (last_pump_power_w_ + pump_power_w) * (time_s - last_time_s_);
-    last_pump_power_w_ = pump_power_w;
+    // The trapezoid over the period that ends here, both ends under that period's inputs.
+    const double intact_pump_power_w = pump_flow_m3ps(plant_.pump, eps, y[kWheelSpeed]) * p_s;
+    const bool period_ended = time_s > 0;
+    if (period_ended && pump_drove_period)
+        partial_.pump_energy_j += 0.5 * (last_intact_pump_power_w_ + intact_pump_power_w) * (time_s - last_time_s_);
+    last_intact_pump_power_w_ = intact_pump_power_w;
 
     partial_.supply_pressure_peak_pa = std::max(partial_.supply_pressure_peak_pa, p_s);
     partial_.brake_pressure_max_pa = std::max(partial_.brake_pressure_max_pa, p_b);
-    partial_.pump_torque_max_nm = std::max(partial_.pump_torque_max_nm, pump_shaft_torque_nm(plant_.pump, eps, p_s));
+    if (period_ended && pump_drove_period) keep_pump_torque(y);
     if (braking_) keep_min(partial_.supply_pressure_min_braking_pa, p_s);
     last_time_s_ = time_s;
     last_distance_m_ = y[kDistance];
     last_supply_pa_ = p_s;
 }
 
-void LandingMetrics::sample_command(double time_s, const State& y, const ControllerCommand& command) {
+void LandingMetrics::sample_command(double time_s, const State& y, const ControllerCommand& command,
+                                    bool pump_drives_period) {
+    if (pump_drives_period) keep_pump_torque(y);
     if (command.braking && !braking_) {
         braking_ = true;
         partial_.brake_start_time_s = time_s;

@@ -50,6 +50,15 @@ TEST_CASE("a pump shaft shear stops the pump's flow and torque", "[faults]") {
     CHECK_FALSE(sheared.stopped);
     CHECK(sheared.supply_pressure_at_stop_pa < 1e6);
     CHECK(sheared.pump_energy_j < fault_free().pump_energy_j);
+    // The metrics see it too: no energy recovered and no torque once the shaft is sheared
+    // (they once kept the intact pump law after the shear).
+    const LandingResult from_touchdown = run_paper_sim({"pump-shaft-shear@0"}, "isbs", "", 120).landing;
+    CHECK(from_touchdown.pump_energy_j == 0.0);
+    CHECK(from_touchdown.pump_torque_max_nm == 0.0);
+    const LandingResult later = run_paper_sim({"pump-shaft-shear@30"}, "isbs", "", 120).landing;
+    CHECK(sheared.pump_energy_j > 0.0);
+    CHECK(later.pump_energy_j > sheared.pump_energy_j);
+    CHECK(later.pump_energy_j < fault_free().pump_energy_j);
 }
 
 TEST_CASE("a stuck-open relief valve drains the supply", "[faults]") {
