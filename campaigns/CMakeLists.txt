@@ -26,6 +26,7 @@ add_library(isbs_campaigns
   sample_design.cpp
   sampler.cpp
   shard.cpp
+  shard_merge.cpp
   sobol_sequence.cpp
   strata.cpp
   subset_campaign.cpp

@@ -4,7 +4,7 @@ isbs_version_header(isbs_version ${CMAKE_CURRENT_SOURCE_DIR}/version.h.in ${CMAK
 
 add_executable(isbs
   main.cpp
-  campaign_outputs.cpp
+  campaign_summary.cpp
   command_merge.cpp
   command_plan.cpp
   command_bench.cpp

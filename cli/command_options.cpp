@@ -1,6 +1,8 @@
 #include "command_options.h"
 
+#include <algorithm>
 #include <charconv>
+#include <thread>
 
 #include "batch_landing.h"
 #include "memory_budget.h"
@@ -18,6 +20,10 @@ void add_threads_option(CLI::App& app, int& threads, const std::string& help) {
             return thread_stacks_problem(value);
         },
         "1 … " + std::to_string(kMaxThreads)));
+}
+
+int threads_or_all_cores(int threads) {
+    return threads > 0 ? threads : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
 }
 
 void add_lanes_option(CLI::App& app, int& width) {

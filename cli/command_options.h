@@ -11,6 +11,9 @@ namespace isbs::cli {
 /// `--threads N`, a whole number from 1 to kMaxThreads (thread_limit.h).
 void add_threads_option(CLI::App& app, int& threads, const std::string& help = "OpenMP threads (default: all cores)");
 
+/// The --threads value, or every core when it was not given (0).
+int threads_or_all_cores(int threads);
+
 /// `--lanes W`: landings integrated at once in SIMD lanes, one of the widths this CPU
 /// runs (1 = one at a time); `width` keeps its value (the widest) when not given.
 void add_lanes_option(CLI::App& app, int& width);

@@ -1,19 +1,15 @@
-// isbs.run_campaign: `isbs run FILE` in this process, returning its summary.
+// isbs.run_campaign: `isbs run FILE` in this process (reports/campaign_run.h, the same
+// entry point), returning its summary.
 
 #include <fstream>
 
 #include "arguments.h"
-#include "atomic_file.h"
 #include "bindings.h"
 #include "campaign_file.h"
-#include "campaign_files.h"
-#include "campaign_folder.h"
-#include "engine.h"
+#include "campaign_run.h"
 #include "input_error.h"
 #include "interrupt.h"
 #include "json_object.h"
-#include "provenance.h"
-#include "stopping_rule.h"
 #include "threads.h"
 #include "version.h"
 
@@ -31,55 +27,34 @@ nlohmann::ordered_json read_summary(const std::string& out) {
     return nlohmann::ordered_json::parse(file);
 }
 
-/// How run_into ended.
-struct CampaignEnd {
-    bool interrupted = false;     ///< the finished runs stay in the checkpoint
-    bool started_afresh = false;  ///< resume found no checkpoint
-};
-
-/// Runs the campaign's missing runs into `out` and writes its files. Needs no GIL.
-CampaignEnd run_into(const Campaign& campaign, const std::string& out, int threads, bool resume,
-                     const std::atomic<bool>* interrupt) {
-    const CampaignCheckpoint opened = open_campaign_checkpoint(campaign, out, resume, false);
-    if (!opened.checkpoint) return {};  // finished before: nothing to resume
-    const std::unique_ptr<Checkpoint>& checkpoint = opened.checkpoint;
-    EngineOptions engine;
-    engine.threads = threads;
-    engine.interrupt = interrupt;
-    engine.stop_after_block = stopping_rule(campaign, *checkpoint);
-    const std::string started_utc = utc_now();
-    const EngineResult result = run_campaign(campaign, *checkpoint, engine);
-    if (result.interrupted) return {true, opened.started_afresh};
-    write_campaign_files(out, campaign, *checkpoint, result.runs_done,
-                         make_provenance(ISBS_VERSION, ISBS_GIT_COMMIT, threads, started_utc, result.wall_time_s,
-                                         result.stopped_early));
-    // The finished records stay for `isbs report`; the checkpoint name means "unfinished".
-    sync_rename(checkpoint->path(), out + "/records.bin");
-    return {false, opened.started_afresh};
-}
-
 py::object run_campaign_file(const py::object& path_object, const py::object& out_object,
                              const py::object& threads, const py::object& resume_flag) {
-    const int thread_total = thread_count(threads);
+    CampaignRunOptions run;
+    run.threads = thread_count(threads);
     const std::string path = path_argument(path_object, "path");
     const std::optional<std::string> out = optional_path_argument(out_object, "out");
-    const bool resume = flag_argument(resume_flag, "resume");
+    run.resume = flag_argument(resume_flag, "resume");
+    run.build = {ISBS_VERSION, ISBS_GIT_COMMIT};
     const InterruptScope interrupt;
+    run.interrupt = interrupt.flag();
     std::string folder;
-    CampaignEnd end;
+    CampaignRunResult result;
+    bool subset = false;
     {
         const py::gil_scoped_release release;
         const Campaign campaign = load_campaign(path);
-        require_recorded_runs(campaign, "isbs.run_campaign");
-        folder = out.value_or("out/" + campaign.name);
-        end = run_into(campaign, folder, thread_total, resume, interrupt.flag());
+        subset = campaign.mode == CampaignMode::subset;
+        folder = out.value_or(default_campaign_folder(campaign, std::nullopt));
+        result = run_campaign_into(campaign, folder, run);
     }
-    if (end.started_afresh &&
+    if (result.started_afresh &&
         PyErr_WarnEx(PyExc_UserWarning, ("no checkpoint in " + folder + ": started the campaign afresh").c_str(), 1) != 0)
         throw py::error_already_set();
-    if (end.interrupted)
-        interrupt.raise_if_interrupted("interrupted; the finished runs are kept in " + folder +
-                                       "/checkpoint.bin: continue with run_campaign(..., resume=True)");
+    if (result.end == CampaignRunEnd::interrupted)
+        interrupt.raise_if_interrupted(subset ? "interrupted; a subset campaign keeps no checkpoint (each level grows "
+                                                "from the last): run it again"
+                                              : "interrupted; the finished runs are kept in " + folder +
+                                                    "/checkpoint.bin: continue with run_campaign(..., resume=True)");
     return to_python(read_summary(folder));
 }
 
@@ -92,7 +67,8 @@ void bind_campaign(py::module_& module) {
 
 Writes runs.csv, summary.json, report.html, junit.xml, cutsets.csv, fault_trees.xml
 and records.bin into `out` (None: out/<campaign name>/) and returns summary.json as a
-dict; its 'criteria' say whether each holds (`isbs run` exits 1 when one fails, this
+dict (a subset campaign, mode = "subset": summary.json, report.html and junit.xml,
+and no resume); its 'criteria' say whether each holds (`isbs run` exits 1 when one fails, this
 returns all the same). The outputs are the same bytes as `isbs run` writes, outside
 'provenance'. path and out: a str or an os.PathLike (pathlib.Path). threads: 1 to
 1024, None for every core. resume: continue an interrupted campaign from its

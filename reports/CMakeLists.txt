@@ -2,8 +2,11 @@
 # one landing's JSON.
 add_library(isbs_reports
   campaign_files.cpp
+  campaign_merge.cpp
   campaign_plan.cpp
+  campaign_report.cpp
   campaign_rows.cpp
+  campaign_run.cpp
   campaign_statistics.cpp
   cut_sets.cpp
   cut_sets_csv.cpp
@@ -13,6 +16,7 @@ add_library(isbs_reports
   intervals.cpp
   junit_xml.cpp
   landing_json.cpp
+  plan_json.cpp
   provenance.cpp
   quantiles.cpp
   risk.cpp
@@ -27,6 +31,7 @@ add_library(isbs_reports
   svg_axes.cpp
   svg_geometry.cpp
   svg_plot.cpp
+  wall_time_estimate.cpp
   summary_json.cpp)
 add_library(isbs::reports ALIAS isbs_reports)
 target_include_directories(isbs_reports PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isbs>)

@@ -24,9 +24,11 @@ double scope_mass(const Campaign& campaign, const CombinationScope& scope) {
 
 }  // namespace
 
-std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end) {
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end,
+                            const std::function<void(const RunRecord&)>& each_record) {
     std::vector<Rows> rows(campaign.configurations.size());
     for_each_record(campaign, store, units_begin, units_end, [&](const RunRecord& r) {
+        if (each_record) each_record(r);
         std::uint64_t mask = 0;
         for (std::size_t i = 0; i < r.faults.size(); ++i)
             if (r.faults[i].present) mask |= std::uint64_t{1} << i;
@@ -41,8 +43,9 @@ std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, 
     return rows;
 }
 
-std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long runs_done) {
-    return read_rows(campaign, store, 0, runs_done);
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long runs_done,
+                            const std::function<void(const RunRecord&)>& each_record) {
+    return read_rows(campaign, store, 0, runs_done, each_record);
 }
 
 std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,

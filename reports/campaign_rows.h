@@ -14,7 +14,8 @@
 #include <vector>
 
 #include "campaign.h"
-#include "checkpoint.h"
+#include "record_store.h"
+#include "run_record.h"
 #include "intervals.h"
 #include "landing_result.h"
 #include "outcomes.h"
@@ -55,9 +56,12 @@ using Rows = std::vector<Row>;
 using RowPredicate = std::function<bool(const Row&)>;
 
 /// The rows of every configuration, in index order: of progress units [units_begin,
-/// units_end), or all done after `runs_done` units.
-std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end);
-std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long runs_done);
+/// units_end), or all done after `runs_done` units. Each record is decoded once;
+/// `each_record`, when given, sees it too (runs.csv is written in the same pass).
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long units_begin, long units_end,
+                            const std::function<void(const RunRecord&)>& each_record = nullptr);
+std::vector<Rows> read_rows(const Campaign& campaign, const RecordStore& store, long runs_done,
+                            const std::function<void(const RunRecord&)>& each_record = nullptr);
 
 /// Statistical weight of each row: w_s / n_s (stratified), L / n (importance), 1 / n.
 std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& rows,

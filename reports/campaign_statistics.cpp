@@ -289,12 +289,15 @@ MeanInterval stop_distance_difference(const Campaign& campaign, const Rows& rows
 
 }  // namespace
 
-CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
+CampaignStatistics campaign_statistics(const Campaign& campaign, const RecordStore& store, long runs_done) {
+    return campaign_statistics(campaign, read_rows(campaign, store, runs_done), runs_done);
+}
+
+CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vector<Rows>& rows, long runs_done) {
     CampaignStatistics result;
     result.runs_done = runs_done;
     const std::vector<Stratum> strata = campaign_strata(campaign);
     result.residual_mass = residual_mass(campaign);
-    const std::vector<Rows> rows = read_rows(campaign, checkpoint, runs_done);
     for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
         if (campaign.mode != CampaignMode::sensitivity) {
             result.configurations.push_back(

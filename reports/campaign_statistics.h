@@ -13,7 +13,7 @@
 
 #include "campaign.h"
 #include "campaign_rows.h"
-#include "checkpoint.h"
+#include "record_store.h"
 #include "cut_sets.h"
 #include "intervals.h"
 #include "risk.h"
@@ -130,8 +130,10 @@ struct CampaignStatistics {
     bool all_criteria_hold = true;
 };
 
-/// Computes everything from the checkpoint's runs [0, runs_done).
-CampaignStatistics campaign_statistics(const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
+/// Computes everything from the rows of progress units [0, runs_done) (read_rows).
+CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vector<Rows>& rows, long runs_done);
+/// The same from the store's records (read_rows, then the above).
+CampaignStatistics campaign_statistics(const Campaign& campaign, const RecordStore& store, long runs_done);
 
 /// The stopping rule's question after each block: the overrun probability's interval
 /// half-width so far, the widest over the configurations (the same estimator as

@@ -5,14 +5,9 @@
 #include <cstdio>
 #include <sstream>
 
-#include "atomic_file.h"
 #include "configurations.h"
-#include "cut_sets_csv.h"
-#include "fault_tree_xml.h"
 #include "html_text.h"
 #include "engine.h"
-#include "junit_xml.h"
-#include "runs_csv.h"
 #include "sensitivity_html.h"
 #include "subset_report.h"
 #include "subset_statistics.h"
@@ -448,9 +443,8 @@ void write_head(std::ostream& out, const Campaign& campaign) {
 
 }  // namespace
 
-void write_html_report(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint,
+void write_html_report(std::ostream& out, const Campaign& campaign, const std::vector<Rows>& rows,
                        const CampaignStatistics& statistics, const Provenance& provenance, int worst_runs) {
-    const std::vector<Rows> rows = read_rows(campaign, checkpoint, statistics.runs_done);
     write_head(out, campaign);
     out << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
            "<a href=\"#statistics\">statistics</a> · "
@@ -467,13 +461,8 @@ void write_html_report(std::ostream& out, const Campaign& campaign, const Checkp
     out << "</body>\n</html>\n";
 }
 
-void write_subset_report_files(const std::string& dir, const Campaign& campaign, const CampaignStatistics& statistics,
-                               const Provenance& provenance) {
-    AtomicFile junit(dir + "/junit.xml");
-    write_junit_xml(junit.stream(), campaign, statistics);
-    junit.commit();
-    AtomicFile report(dir + "/report.html");
-    std::ostream& out = report.stream();
+void write_subset_html_report(std::ostream& out, const Campaign& campaign, const CampaignStatistics& statistics,
+                              const Provenance& provenance) {
     write_head(out, campaign);
     out << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
            "<a href=\"#subset\">subset simulation</a> · <a href=\"#provenance\">provenance</a></p>\n";
@@ -482,23 +471,6 @@ void write_subset_report_files(const std::string& dir, const Campaign& campaign,
     write_subset_section(out, campaign, statistics);
     write_provenance(out, provenance);
     out << "</body>\n</html>\n";
-    report.commit();
-}
-
-void write_report_files(const std::string& dir, const Campaign& campaign, const Checkpoint& checkpoint,
-                        const CampaignStatistics& statistics, const Provenance& provenance) {
-    AtomicFile junit(dir + "/junit.xml");
-    write_junit_xml(junit.stream(), campaign, statistics);
-    junit.commit();
-    AtomicFile cut_sets(dir + "/cutsets.csv");
-    write_cut_sets_csv(cut_sets.stream(), statistics);
-    cut_sets.commit();
-    AtomicFile fault_trees(dir + "/fault_trees.xml");
-    write_fault_trees_xml(fault_trees.stream(), campaign, statistics);
-    fault_trees.commit();
-    AtomicFile report(dir + "/report.html");
-    write_html_report(report.stream(), campaign, checkpoint, statistics, provenance);
-    report.commit();
 }
 
 }  // namespace isbs

@@ -28,4 +28,13 @@ Provenance make_provenance(const std::string& version, const std::string& git_co
             std::nullopt};
 }
 
+Provenance summary_provenance(const nlohmann::json& p) {
+    Provenance provenance{p["version"], p["git_commit"], p["compiler"], p["host"], p["started_utc"],
+                          p["threads"].get<int>(), p["wall_time_s"].get<double>(), p["stopped_early"].get<bool>(),
+                          p.value("shards", 0), std::nullopt};
+    if (p.contains("shards_wall_time_s") && p["shards_wall_time_s"].is_number())
+        provenance.shards_wall_time_s = p["shards_wall_time_s"].get<double>();
+    return provenance;
+}
+
 }  // namespace isbs

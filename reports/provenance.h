@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "summary_json.h"
 
 namespace isbs {
@@ -15,5 +17,8 @@ std::string utc_now();
 /// and host, and the given run facts.
 Provenance make_provenance(const std::string& version, const std::string& git_commit, int threads,
                            const std::string& started_utc, double wall_time_s, bool stopped_early);
+
+/// The provenance a summary.json recorded (its "provenance" object), as it was.
+Provenance summary_provenance(const nlohmann::json& provenance);
 
 }  // namespace isbs

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "atomic_file.h"
 #include "configurations.h"
 #include "outcomes.h"
 #include "record_reader.h"
@@ -75,11 +74,16 @@ std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<S
     return cells;
 }
 
-void write_runs_csv(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
-    const std::vector<Stratum> strata = campaign_strata(campaign);
-    write_row(out, run_columns(campaign));
-    for_each_record(campaign, checkpoint, runs_done,
-                    [&](const RunRecord& r) { write_row(out, run_cells(campaign, strata, r)); });
+RunsCsvWriter::RunsCsvWriter(std::ostream& out, const Campaign& campaign)
+    : out_(out), campaign_(campaign), strata_(campaign_strata(campaign)) {
+    write_row(out_, run_columns(campaign_));
+}
+
+void RunsCsvWriter::write(const RunRecord& record) { write_row(out_, run_cells(campaign_, strata_, record)); }
+
+void write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done) {
+    RunsCsvWriter writer(out, campaign);
+    for_each_record(campaign, store, runs_done, [&](const RunRecord& r) { writer.write(r); });
 }
 
 }  // namespace isbs

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "campaign.h"
-#include "checkpoint.h"
+#include "record_store.h"
 #include "run_record.h"
 #include "strata.h"
 
@@ -24,6 +24,20 @@ std::vector<std::string> run_columns(const Campaign& campaign);
 std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<Stratum>& strata,
                                    const RunRecord& record);
 
-void write_runs_csv(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
+/// runs.csv line by line as the records are read (campaign_files.h reads them once, for
+/// every writer): the header at construction, then one line per record given.
+class RunsCsvWriter {
+public:
+    RunsCsvWriter(std::ostream& out, const Campaign& campaign);
+    void write(const RunRecord& record);
+
+private:
+    std::ostream& out_;
+    const Campaign& campaign_;
+    std::vector<Stratum> strata_;
+};
+
+/// The whole runs.csv of the first `runs_done` progress units of `store`.
+void write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done);
 
 }  // namespace isbs

@@ -1,8 +1,7 @@
-#include "campaign_outputs.h"
+#include "campaign_summary.h"
 
 #include <iostream>
 
-#include "campaign_files.h"
 #include "configurations.h"
 #include "text.h"
 
@@ -39,16 +38,7 @@ void print_summary(const Campaign& campaign, const CampaignStatistics& s, const 
 
 }  // namespace
 
-int write_campaign_outputs(const std::string& out, const Campaign& campaign, const Checkpoint& records, long runs_done,
-                           const Provenance& provenance) {
-    const CampaignStatistics statistics = write_campaign_files(out, campaign, records, runs_done, provenance);
-    print_summary(campaign, statistics, out);
-    return statistics.all_criteria_hold ? 0 : 1;
-}
-
-int write_subset_campaign_outputs(const std::string& out, const Campaign& campaign,
-                                  const std::vector<SubsetOutcome>& outcomes, const Provenance& provenance) {
-    const CampaignStatistics statistics = write_subset_campaign_files(out, campaign, outcomes, provenance);
+int print_campaign_summary(const Campaign& campaign, const CampaignStatistics& statistics, const std::string& out) {
     print_summary(campaign, statistics, out);
     return statistics.all_criteria_hold ? 0 : 1;
 }
