@@ -24,6 +24,7 @@ add_executable(isbs_tests
   test_fault_specs.cpp
   test_fixed_inverse.cpp
   test_foreign_records.cpp
+  test_front_doors.cpp
   test_faults.cpp
   test_hydraulics.cpp
   test_integrator.cpp

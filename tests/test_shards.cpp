@@ -7,24 +7,20 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <tuple>
 
 #include "block_records.h"
 #include "campaign_test_support.h"
 #include "checkpoint.h"
+#include "provenance_free.h"
 
 using isbs::test::read_text;
+using isbs::test::report_without_provenance;
 using isbs::test::run_isbs;
 using isbs::test::test_campaign;
+using isbs::test::without_provenance;
 
 namespace {
-
-std::string without_provenance(std::string text) {
-    return std::regex_replace(text, std::regex("\"provenance\": \\{[^}]*\\}"), "");
-}
-
-std::string report_without_provenance(const std::string& html) { return html.substr(0, html.find("id=provenance")); }
 
 void check_merge_equals_single(const std::string& campaign, int shards) {
     const std::string dir = isbs::test::make_temp_dir();
