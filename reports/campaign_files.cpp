@@ -45,9 +45,7 @@ void write_report(const std::string& out, const Campaign& campaign, const std::v
 CampaignStatistics write_campaign_files(const std::string& out, const Campaign& campaign, const RecordStore& records,
                                         long runs_done, const Provenance& provenance) {
     AtomicFile csv(out + "/runs.csv");
-    RunsCsvWriter runs_csv(csv.stream(), campaign);
-    const std::vector<Rows> rows =
-        read_rows(campaign, records, runs_done, [&](const RunRecord& record) { runs_csv.write(record); });
+    const std::vector<Rows> rows = write_runs_csv(csv.stream(), campaign, records, runs_done);
     csv.commit();
     CampaignStatistics statistics = campaign_statistics(campaign, rows, runs_done);
     write_summary(out, campaign, statistics, provenance);

@@ -289,10 +289,6 @@ MeanInterval stop_distance_difference(const Campaign& campaign, const Rows& rows
 
 }  // namespace
 
-CampaignStatistics campaign_statistics(const Campaign& campaign, const RecordStore& store, long runs_done) {
-    return campaign_statistics(campaign, read_rows(campaign, store, runs_done), runs_done);
-}
-
 CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vector<Rows>& rows, long runs_done) {
     CampaignStatistics result;
     result.runs_done = runs_done;

@@ -132,8 +132,6 @@ struct CampaignStatistics {
 
 /// Computes everything from the rows of progress units [0, runs_done) (read_rows).
 CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vector<Rows>& rows, long runs_done);
-/// The same from the store's records (read_rows, then the above).
-CampaignStatistics campaign_statistics(const Campaign& campaign, const RecordStore& store, long runs_done);
 
 /// The stopping rule's question after each block: the overrun probability's interval
 /// half-width so far, the widest over the configurations (the same estimator as

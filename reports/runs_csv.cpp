@@ -4,7 +4,6 @@
 
 #include "configurations.h"
 #include "outcomes.h"
-#include "record_reader.h"
 #include "strata.h"
 #include "text.h"
 
@@ -74,16 +73,10 @@ std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<S
     return cells;
 }
 
-RunsCsvWriter::RunsCsvWriter(std::ostream& out, const Campaign& campaign)
-    : out_(out), campaign_(campaign), strata_(campaign_strata(campaign)) {
-    write_row(out_, run_columns(campaign_));
-}
-
-void RunsCsvWriter::write(const RunRecord& record) { write_row(out_, run_cells(campaign_, strata_, record)); }
-
-void write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done) {
-    RunsCsvWriter writer(out, campaign);
-    for_each_record(campaign, store, runs_done, [&](const RunRecord& r) { writer.write(r); });
+std::vector<Rows> write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done) {
+    const std::vector<Stratum> strata = campaign_strata(campaign);
+    write_row(out, run_columns(campaign));
+    return read_rows(campaign, store, runs_done, [&](const RunRecord& r) { write_row(out, run_cells(campaign, strata, r)); });
 }
 
 }  // namespace isbs

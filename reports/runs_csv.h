@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "campaign.h"
+#include "campaign_rows.h"
 #include "record_store.h"
 #include "run_record.h"
 #include "strata.h"
@@ -24,20 +25,9 @@ std::vector<std::string> run_columns(const Campaign& campaign);
 std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<Stratum>& strata,
                                    const RunRecord& record);
 
-/// runs.csv line by line as the records are read (campaign_files.h reads them once, for
-/// every writer): the header at construction, then one line per record given.
-class RunsCsvWriter {
-public:
-    RunsCsvWriter(std::ostream& out, const Campaign& campaign);
-    void write(const RunRecord& record);
-
-private:
-    std::ostream& out_;
-    const Campaign& campaign_;
-    std::vector<Stratum> strata_;
-};
-
-/// The whole runs.csv of the first `runs_done` progress units of `store`.
-void write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done);
+/// Writes runs.csv of the first `runs_done` progress units of `store` and returns
+/// their rows (read_rows): each record is decoded once, for runs.csv and for the rows
+/// every other writer uses (campaign_files.h).
+std::vector<Rows> write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done);
 
 }  // namespace isbs

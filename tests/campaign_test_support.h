@@ -38,9 +38,9 @@ inline CampaignRun run_in_process(const Campaign& campaign, int threads, const s
     run.result = run_campaign(campaign, checkpoint, options);
     if (run.result.interrupted) return run;
     std::ostringstream csv;
-    write_runs_csv(csv, campaign, checkpoint, run.result.runs_done);
+    const std::vector<Rows> rows = write_runs_csv(csv, campaign, checkpoint, run.result.runs_done);
     run.runs_csv = csv.str();
-    run.statistics = campaign_statistics(campaign, checkpoint, run.result.runs_done);
+    run.statistics = campaign_statistics(campaign, rows, run.result.runs_done);
     return run;
 }
 

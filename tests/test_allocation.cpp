@@ -182,8 +182,8 @@ TEST_CASE("structural zeros: inert strata are not simulated and equal what simul
             options.block_runs = 4;  // several blocks: sources in earlier blocks
             const EngineResult result = run_campaign(c, checkpoint, options);
             std::ostringstream csv;
-            write_runs_csv(csv, c, checkpoint, result.runs_done);
-            return std::tuple{result.landings, csv.str(), campaign_statistics(c, checkpoint, result.runs_done)};
+            const std::vector<Rows> rows = write_runs_csv(csv, c, checkpoint, result.runs_done);
+            return std::tuple{result.landings, csv.str(), campaign_statistics(c, rows, result.runs_done)};
         };
         const auto [reused_landings, reused_csv, reused] = run(true, 2);
         const auto [all_landings, all_csv, simulated] = run(false, 1);
