@@ -42,7 +42,8 @@ bool is_temporary(std::string_view name) {
     return !pid.empty() && std::all_of(pid.begin(), pid.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-/// shard-K-of-N: the default folder of shard K/N inside its campaign's (cli/command_run.cpp).
+/// shard-K-of-N: the default folder of shard K/N inside its campaign's
+/// (reports/campaign_run.h, default_campaign_folder).
 bool is_shard_folder(const std::string& name) {
     static const std::regex pattern("shard-[0-9]+-of-[0-9]+");
     return std::regex_match(name, pattern);

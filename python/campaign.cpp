@@ -37,24 +37,24 @@ py::object run_campaign_file(const py::object& path_object, const py::object& ou
     run.build = {ISBS_VERSION, ISBS_GIT_COMMIT};
     const InterruptScope interrupt;
     run.interrupt = interrupt.flag();
+    std::optional<Campaign> campaign;  // outlives the result, whose statistics point into it
     std::string folder;
     CampaignRunResult result;
-    bool subset = false;
     {
         const py::gil_scoped_release release;
-        const Campaign campaign = load_campaign(path);
-        subset = campaign.mode == CampaignMode::subset;
-        folder = out.value_or(default_campaign_folder(campaign, std::nullopt));
-        result = run_campaign_into(campaign, folder, run);
+        campaign = load_campaign(path);
+        folder = out.value_or(default_campaign_folder(*campaign, std::nullopt));
+        result = run_campaign_into(*campaign, folder, run);
     }
     if (result.started_afresh &&
         PyErr_WarnEx(PyExc_UserWarning, ("no checkpoint in " + folder + ": started the campaign afresh").c_str(), 1) != 0)
         throw py::error_already_set();
     if (result.end == CampaignRunEnd::interrupted)
-        interrupt.raise_if_interrupted(subset ? "interrupted; a subset campaign keeps no checkpoint (each level grows "
-                                                "from the last): run it again"
-                                              : "interrupted; the finished runs are kept in " + folder +
-                                                    "/checkpoint.bin: continue with run_campaign(..., resume=True)");
+        interrupt.raise_if_interrupted(
+            campaign->mode == CampaignMode::subset
+                ? "interrupted; a subset campaign keeps no checkpoint (each level grows from the last): run it again"
+                : "interrupted; the finished runs are kept in " + folder +
+                      "/checkpoint.bin: continue with run_campaign(..., resume=True)");
     return to_python(read_summary(folder));
 }
 

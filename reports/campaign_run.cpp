@@ -101,14 +101,16 @@ CampaignRunResult run_campaign_into(const Campaign& campaign, const std::string&
         engine.run_end = shard->run_end;
     }
     engine.stop_after_block = stopping_rule(campaign, checkpoint);
+    const long units_end = shard ? shard->run_end : campaign.runs;
     if (options.started)
         options.started({.started_afresh = opened.started_afresh,
-                         .items_total = items_within(campaign, engine.run_begin, shard ? shard->run_end : campaign.runs)});
+                         .items_total = items_within(campaign, engine.run_begin, units_end)});
 
     const std::string started_utc = utc_now();
     EngineResult result;
     run_landings(options, [&] {
-        result = options.engine ? options.engine(campaign, checkpoint, engine) : run_campaign(campaign, checkpoint, engine);
+        result = options.engine ? options.engine(campaign, checkpoint, engine)
+                                : run_campaign(campaign, checkpoint, engine);
     });
     if (result.interrupted) return {.end = CampaignRunEnd::interrupted, .started_afresh = opened.started_afresh};
 

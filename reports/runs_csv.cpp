@@ -76,7 +76,8 @@ std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<S
 std::vector<Rows> write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done) {
     const std::vector<Stratum> strata = campaign_strata(campaign);
     write_row(out, run_columns(campaign));
-    return read_rows(campaign, store, runs_done, [&](const RunRecord& r) { write_row(out, run_cells(campaign, strata, r)); });
+    return read_rows(campaign, store, runs_done,
+                     [&](const RunRecord& r) { write_row(out, run_cells(campaign, strata, r)); });
 }
 
 }  // namespace isbs

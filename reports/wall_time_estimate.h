@@ -20,7 +20,7 @@ struct WallTimeEstimate {
 
 /// Runs the campaign's own first runs of every stratum (the same landings; drawn at
 /// random under an lhs or sobol design, whose points need the whole design), at least
-/// kSampleRuns of each and kSampleLandings per configuration, on `threads` threads, and
+/// 3 of each and 64 landings per configuration, on `threads` threads, and
 /// scales the sample's wall time by the steps the whole campaign will integrate. The
 /// sample's records go to an unlinked temporary file: nothing is left behind.
 WallTimeEstimate estimate_wall_time(const Campaign& campaign, int threads, const std::atomic<bool>* interrupt);

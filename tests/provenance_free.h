@@ -14,6 +14,8 @@ inline std::string without_provenance(const std::string& summary) {
 }
 
 /// report.html up to its provenance section.
-inline std::string report_without_provenance(const std::string& html) { return html.substr(0, html.find("id=provenance")); }
+inline std::string report_without_provenance(const std::string& html) {
+    return html.substr(0, html.find("id=provenance"));
+}
 
 }  // namespace isbs::test
