@@ -2,10 +2,8 @@
 
 #include <cmath>
 
-#include "atomic_file.h"
 #include "configurations.h"
 #include "outcomes.h"
-#include "record_reader.h"
 #include "strata.h"
 #include "text.h"
 
@@ -75,11 +73,11 @@ std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<S
     return cells;
 }
 
-void write_runs_csv(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint, long runs_done) {
+std::vector<Rows> write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done) {
     const std::vector<Stratum> strata = campaign_strata(campaign);
     write_row(out, run_columns(campaign));
-    for_each_record(campaign, checkpoint, runs_done,
-                    [&](const RunRecord& r) { write_row(out, run_cells(campaign, strata, r)); });
+    return read_rows(campaign, store, runs_done,
+                     [&](const RunRecord& r) { write_row(out, run_cells(campaign, strata, r)); });
 }
 
 }  // namespace isbs

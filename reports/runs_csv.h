@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "campaign.h"
-#include "checkpoint.h"
+#include "campaign_rows.h"
+#include "record_store.h"
 #include "run_record.h"
 #include "strata.h"
 
@@ -24,6 +25,9 @@ std::vector<std::string> run_columns(const Campaign& campaign);
 std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<Stratum>& strata,
                                    const RunRecord& record);
 
-void write_runs_csv(std::ostream& out, const Campaign& campaign, const Checkpoint& checkpoint, long runs_done);
+/// Writes runs.csv of the first `runs_done` progress units of `store` and returns
+/// their rows (read_rows): each record is decoded once, for runs.csv and for the rows
+/// every other writer uses (campaign_files.h).
+std::vector<Rows> write_runs_csv(std::ostream& out, const Campaign& campaign, const RecordStore& store, long runs_done);
 
 }  // namespace isbs
