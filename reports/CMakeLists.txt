@@ -16,6 +16,7 @@ add_library(isbs_reports
   intervals.cpp
   junit_xml.cpp
   landing_json.cpp
+  paired_difference.cpp
   plan_json.cpp
   provenance.cpp
   quantiles.cpp

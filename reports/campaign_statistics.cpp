@@ -6,6 +6,7 @@
 #include <map>
 
 #include "engine.h"
+#include "paired_difference.h"
 #include "quantiles.h"
 #include "sample_design.h"
 #include "campaign_rows.h"
@@ -267,26 +268,6 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     return s;
 }
 
-/// The mean of a − b over paired runs with its t-interval: over the runs, or, under an
-/// lhs or sobol design, over the replicates' means (the runs of one are not independent).
-MeanInterval stop_distance_difference(const Campaign& campaign, const Rows& rows, const std::vector<double>& a,
-                                      const std::vector<double>& b) {
-    if (!campaign.replicated_design()) return paired_mean_difference(a, b, campaign.confidence);
-    std::vector<double> sums(static_cast<std::size_t>(campaign.replicates), 0.0);
-    std::vector<long> counts(sums.size(), 0);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        const auto r = static_cast<std::size_t>(campaign.replicate_of(rows[i].run));
-        sums[r] += a[i] - b[i];
-        ++counts[r];
-    }
-    std::vector<double> means;
-    for (std::size_t r = 0; r < sums.size(); ++r)
-        if (counts[r] == campaign.runs / campaign.replicates) means.push_back(sums[r] / static_cast<double>(counts[r]));
-    MeanInterval interval = mean_interval(means, campaign.confidence);
-    interval.n = static_cast<long>(rows.size());
-    return interval;
-}
-
 }  // namespace
 
 CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vector<Rows>& rows, long runs_done) {
@@ -307,19 +288,23 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vect
         result.configurations.back().sensitivity = sensitivity_analysis(campaign, rows[c], runs_done);
     }
 
+    // Sensitivity mode compares over blocks A and B alone, its independent runs (as its other statistics).
+    const auto independent = [&](const Rows& r) {
+        const long n = campaign.mode == CampaignMode::sensitivity ? std::min<long>(static_cast<long>(r.size()), 2 * campaign.base_samples)
+                                                                   : static_cast<long>(r.size());
+        return Rows(r.begin(), r.begin() + n);
+    };
     for (std::size_t a = 0; a < rows.size(); ++a)
         for (std::size_t b = a + 1; b < rows.size(); ++b) {
             PairedComparison p;
             p.a = campaign.configurations[a];
             p.b = campaign.configurations[b];
-            std::vector<double> da, db;
-            for (std::size_t i = 0; i < rows[a].size(); ++i) {
-                da.push_back(rows[a][i].stop_distance_m);
-                db.push_back(rows[b][i].stop_distance_m);
-                p.only_a_overruns += rows[a][i].overrun && !rows[b][i].overrun ? 1 : 0;
-                p.only_b_overruns += rows[b][i].overrun && !rows[a][i].overrun ? 1 : 0;
+            const Rows rows_a = independent(rows[a]), rows_b = independent(rows[b]);
+            for (std::size_t i = 0; i < rows_a.size(); ++i) {
+                p.only_a_overruns += rows_a[i].overrun && !rows_b[i].overrun ? 1 : 0;
+                p.only_b_overruns += rows_b[i].overrun && !rows_a[i].overrun ? 1 : 0;
             }
-            p.stop_distance_difference_m = stop_distance_difference(campaign, rows[a], da, db);
+            p.stop_distance_difference_m = paired_stop_distance_difference(campaign, strata, rows_a, rows_b);
             p.mcnemar_p = mcnemar_exact_p(p.only_a_overruns, p.only_b_overruns);
             result.comparisons.push_back(p);
         }

@@ -30,6 +30,7 @@ add_executable(isbs_tests
   test_integrator.cpp
   test_lanes.cpp
   test_output_values.cpp
+  test_paired_difference.cpp
   test_intervals.cpp
   test_parameters.cpp
   test_quantiles.cpp

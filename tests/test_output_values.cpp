@@ -21,7 +21,8 @@ using isbs::test::run_isbs;
 using isbs::test::test_campaign;
 
 /// A null is documented when its object says why: a statistic of a distribution of no
-/// run (n = 0), an sd of fewer than two, or a value beside its "undefined" reason.
+/// run (n = 0), an sd of fewer than two, a value beside its "undefined" reason, or a
+/// paired difference's mean and bounds (reports/README.md "Nulls").
 void check_nulls(const nlohmann::json& node, const std::string& path) {
     if (!node.is_object() && !node.is_array()) return;
     for (auto it = node.begin(); it != node.end(); ++it) {
@@ -31,7 +32,8 @@ void check_nulls(const nlohmann::json& node, const std::string& path) {
             INFO(at);
             const auto n = node.is_object() && node.contains("n") ? node["n"].get<long>() : -1;
             const bool documented = (n == 0) || (key == "sd" && n >= 0 && n < 2) ||
-                                    (key == "value" && node.contains("undefined"));
+                                    (key == "value" && node.contains("undefined")) ||
+                                    ((key == "mean" || key == "ci_low" || key == "ci_high") && node.contains("pairs"));
             CHECK(documented);
         }
         check_nulls(*it, at);
