@@ -305,6 +305,7 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vect
                 p.only_b_overruns += rows_b[i].overrun && !rows_a[i].overrun ? 1 : 0;
             }
             p.stop_distance_difference_m = paired_stop_distance_difference(campaign, strata, rows_a, rows_b);
+            p.strata = stratum_stop_distance_differences(campaign, strata, rows_a, rows_b);
             p.mcnemar_p = mcnemar_exact_p(p.only_a_overruns, p.only_b_overruns);
             result.comparisons.push_back(p);
         }

@@ -102,9 +102,16 @@ struct ConfigurationStatistics {
     std::optional<SubsetEstimate> subset;
 };
 
+/// Stratified mode: one stratum's mean a − b, given exactly its faults.
+struct StratumDifference {
+    std::string stratum;                        ///< its label
+    MeanInterval stop_distance_difference_m;    ///< Student-t over its runs; NaN bounds below two
+};
+
 struct PairedComparison {
     Configuration a, b;
-    MeanInterval stop_distance_difference_m;    ///< a − b
+    MeanInterval stop_distance_difference_m;    ///< a − b over the landings the campaign stands for
+    std::vector<StratumDifference> strata;      ///< stratified: what B buys given each stratum's faults
     long only_a_overruns = 0, only_b_overruns = 0;
     double mcnemar_p = 1;
 };

@@ -186,6 +186,22 @@ void write_cut_sets(std::ostream& out, const Campaign& campaign, const CampaignS
 /// Stratified mode: each fault combination's weight and runs and, per configuration,
 /// its attributable overruns, or where its landings come from when a fault of it is
 /// inert there (a structural zero when none acts).
+/// Stratified campaigns: what B buys over A given each stratum's faults.
+void write_stratum_differences(std::ostream& out, const CampaignStatistics& s) {
+    if (s.comparisons.front().strata.empty()) return;
+    out << "<p class=dim>The mean above is over the landings the campaign stands for (strata weighted); given "
+           "each stratum's faults:</p>\n<table><tr><th>A</th><th>B</th><th>stratum</th><th>runs</th>"
+           "<th>mean stop-distance difference A − B (m)</th></tr>";
+    for (const auto& p : s.comparisons)
+        for (const StratumDifference& d : p.strata)
+            out << "<tr><td>" << config_id(p.a) << "</td><td>" << config_id(p.b) << "</td><td>" << xml_escape(d.stratum)
+                << "</td><td class=n>" << d.stop_distance_difference_m.n << "</td><td class=n>"
+                << html_number(d.stop_distance_difference_m.mean) << " <span class=dim>["
+                << html_number(d.stop_distance_difference_m.low) << ", " << html_number(d.stop_distance_difference_m.high)
+                << "]</span></td></tr>";
+    out << "</table>\n";
+}
+
 void write_strata(std::ostream& out, const CampaignStatistics& s) {
     if (s.configurations.empty() || s.configurations.front().strata.empty()) return;
     out << "<h3>Strata (fault combinations)</h3>\n<table><tr><th>stratum</th><th>weight</th>";
@@ -303,6 +319,7 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
                 << ", " << html_number(p.stop_distance_difference_m.high) << "]</span></td><td class=n>" << p.only_a_overruns
                 << "</td><td class=n>" << p.only_b_overruns << "</td><td class=n>" << html_number(p.mcnemar_p) << "</td></tr>";
         out << "</table>\n";
+        write_stratum_differences(out, s);
     }
 }
 

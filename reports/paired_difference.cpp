@@ -36,10 +36,16 @@ MeanInterval replicate_means(const Campaign& campaign, const Rows& a, const Rows
     return interval;
 }
 
-MeanInterval stratified(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& a, const Rows& b) {
+/// The differences a − b of each stratum's runs.
+std::vector<std::vector<double>> differences_by_stratum(const std::vector<Stratum>& strata, const Rows& a, const Rows& b) {
     std::vector<std::vector<double>> by_stratum(strata.size());
     for (std::size_t i = 0; i < a.size(); ++i)
         by_stratum[static_cast<std::size_t>(a[i].stratum)].push_back(a[i].stop_distance_m - b[i].stop_distance_m);
+    return by_stratum;
+}
+
+MeanInterval stratified(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& a, const Rows& b) {
+    const std::vector<std::vector<double>> by_stratum = differences_by_stratum(strata, a, b);
     double total_weight = 0.0;
     for (std::size_t s = 0; s < strata.size(); ++s)
         if (!by_stratum[s].empty()) total_weight += strata[s].weight;
@@ -99,6 +105,21 @@ MeanInterval paired_stop_distance_difference(const Campaign& campaign, const std
     MeanInterval interval = paired_mean_difference(da, db, campaign.confidence);
     if (interval.n < 2) interval.low = interval.high = kNaN;  // no spread from fewer than two pairs
     return interval;
+}
+
+std::vector<StratumDifference> stratum_stop_distance_differences(const Campaign& campaign,
+                                                                 const std::vector<Stratum>& strata, const Rows& a,
+                                                                 const Rows& b) {
+    std::vector<StratumDifference> result;
+    if (campaign.mode != CampaignMode::stratified) return result;
+    const std::vector<std::vector<double>> by_stratum = differences_by_stratum(strata, a, b);
+    for (std::size_t s = 0; s < strata.size(); ++s) {
+        if (by_stratum[s].empty()) continue;
+        MeanInterval interval = mean_interval(by_stratum[s], campaign.confidence);
+        if (interval.n < 2) interval.low = interval.high = kNaN;  // no spread from one run
+        result.push_back({strata[s].label, interval});
+    }
+    return result;
 }
 
 }  // namespace isbs

@@ -18,6 +18,7 @@
 
 #include "campaign.h"
 #include "campaign_rows.h"
+#include "campaign_statistics.h"
 #include "intervals.h"
 #include "strata.h"
 
@@ -25,5 +26,12 @@ namespace isbs {
 
 MeanInterval paired_stop_distance_difference(const Campaign& campaign, const std::vector<Stratum>& strata,
                                              const Rows& a, const Rows& b);
+
+/// Stratified mode: each sampled stratum's own mean difference (given exactly its
+/// faults: what one configuration buys over the other when they occur) with its
+/// Student-t interval, NaN bounds below two runs; empty in the other modes.
+std::vector<StratumDifference> stratum_stop_distance_differences(const Campaign& campaign,
+                                                                 const std::vector<Stratum>& strata, const Rows& a,
+                                                                 const Rows& b);
 
 }  // namespace isbs

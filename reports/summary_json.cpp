@@ -242,17 +242,22 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
     j["configurations"] = per_configuration;
 
     Json comparisons = Json::array();
-    for (const PairedComparison& p : s.comparisons)
+    const auto difference = [](const MeanInterval& d) {
+        return Json{{"mean", d.mean}, {"ci_low", d.low}, {"ci_high", d.high}, {"pairs", d.n}};
+    };
+    for (const PairedComparison& p : s.comparisons) {
         comparisons.push_back({{"a", id(p.a)},
                                {"b", id(p.b)},
-                               {"stop_distance_difference_m",
-                                {{"mean", p.stop_distance_difference_m.mean},
-                                 {"ci_low", p.stop_distance_difference_m.low},
-                                 {"ci_high", p.stop_distance_difference_m.high},
-                                 {"pairs", p.stop_distance_difference_m.n}}},
+                               {"stop_distance_difference_m", difference(p.stop_distance_difference_m)},
                                {"only_a_overruns", p.only_a_overruns},
                                {"only_b_overruns", p.only_b_overruns},
                                {"mcnemar_exact_p", p.mcnemar_p}});
+        if (p.strata.empty()) continue;
+        Json strata = Json::array();
+        for (const StratumDifference& d : p.strata)
+            strata.push_back({{"stratum", d.stratum}, {"stop_distance_difference_m", difference(d.stop_distance_difference_m)}});
+        comparisons.back()["strata"] = strata;
+    }
     j["comparisons"] = comparisons;
 
     Json criteria = Json::array();

@@ -101,4 +101,14 @@ TEST_CASE("paired difference of a stratified campaign: the fleet's mean, not the
     CHECK(d["ci_low"].get<double>() <= d["mean"].get<double>());
     CHECK(d["mean"].get<double>() <= d["ci_high"].get<double>());
     CHECK(d["pairs"] == 280);
+    // What the central line buys given each stratum's faults: nothing without a fault, a
+    // sheared pump's stop.
+    const auto& strata = summary["comparisons"][0]["strata"];
+    REQUIRE(strata.size() == 7);
+    CHECK(strata[0]["stratum"] == "no-fault");
+    CHECK(strata[0]["stop_distance_difference_m"]["mean"] == 0.0);
+    CHECK(strata[1]["stratum"] == "pump-shaft-shear");
+    CHECK(strata[1]["stop_distance_difference_m"]["ci_low"].get<double>() > 100.0);
+    CHECK(strata[1]["stop_distance_difference_m"]["pairs"] == 40);
+    CHECK(isbs::test::read_text(out + "/report.html").find("given each stratum's faults") != std::string::npos);
 }
