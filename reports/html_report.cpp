@@ -241,20 +241,21 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
     row("numerical failures", [](const ConfigurationStatistics& c) { return std::to_string(c.numerical_failures); });
     row("censored (no stop: ended past the runway, at t_max or failed)",
         [](const ConfigurationStatistics& c) { return std::to_string(c.stop_distance_m.censored); });
+    // pick = pick: a structured binding is captured by copy (clang 14 takes no binding in a capture).
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
              {"mean", &DistributionSummary::mean}, {"sd", &DistributionSummary::sd}})
-        row("stop distance " + label + " (m)", [&](const ConfigurationStatistics& c) {
+        row("stop distance " + label + " (m)", [&, pick = pick](const ConfigurationStatistics& c) {
             return html_number(c.stop_distance_m.*pick) + (c.stop_distance_m.moments_censored() ? " <span class=dim>(with censored runs)</span>" : "");
         });
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
              {"P50", &DistributionSummary::p50}, {"P90", &DistributionSummary::p90}, {"P95", &DistributionSummary::p95},
              {"P99", &DistributionSummary::p99}, {"P99.9", &DistributionSummary::p999}, {"max", &DistributionSummary::max}})
         row("stop distance " + label + " (m)",
-            [&](const ConfigurationStatistics& c) { return order_statistic(c.stop_distance_m, c.stop_distance_m.*pick); });
+            [&, pick = pick](const ConfigurationStatistics& c) { return order_statistic(c.stop_distance_m, c.stop_distance_m.*pick); });
     for (const auto& [label, pick] : std::vector<std::pair<std::string, double DistributionSummary::*>>{
              {"P50", &DistributionSummary::p50}, {"P99", &DistributionSummary::p99}, {"min", &DistributionSummary::min}})
         row("median brake pressure " + label + " (MPa)",
-            [&](const ConfigurationStatistics& c) { return html_number(c.brake_pressure_median_pa.*pick * 1e-6); });
+            [&, pick = pick](const ConfigurationStatistics& c) { return html_number(c.brake_pressure_median_pa.*pick * 1e-6); });
     row("P(overrun) per landing", [](const ConfigurationStatistics& c) { return html_interval(c.overrun); });
     row("performance risk P(overrun, no fault)", [](const ConfigurationStatistics& c) { return html_interval(c.performance_overrun); });
     row("failure risk P(attributable overrun)", [](const ConfigurationStatistics& c) { return html_interval(c.failure_overrun); });
