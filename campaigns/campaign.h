@@ -47,6 +47,8 @@ struct CampaignInput {
     std::string key;                 ///< parameter key, or "runway"
     Distribution distribution;
     bool is_runway() const { return key == "runway"; }
+    /// A runway input's conditions (parsing rejects any other distribution for it).
+    const CategoricalDistribution& runway_conditions() const { return std::get<CategoricalDistribution>(distribution); }
 };
 
 /// A distribution or fixed value of one fault parameter (a severity, or a sensor's `value`).
@@ -71,7 +73,7 @@ struct CampaignFault {
     double probability;              ///< per landing: 0 or in [kMinFaultProbability, 1]
     Distribution onset_s;            ///< fixed 0 when not given
     std::vector<FaultParameterDraw> parameters;
-    Distribution mode;               ///< sensor faults: categorical over mode names (fixed mode: one name)
+    CategoricalDistribution mode;    ///< sensor faults: over mode names (fixed mode: one name); others: none
 };
 
 struct Criterion {

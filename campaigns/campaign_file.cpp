@@ -340,10 +340,10 @@ void read_inputs(const Context& context, const toml::table& inputs, Campaign& c)
         const std::string full = "inputs." + k;
         CampaignInput input{k, distribution(context, node, full)};
         if (input.is_runway()) {
-            if (input.distribution.kind != DistributionKind::categorical)
+            if (!std::holds_alternative<CategoricalDistribution>(input.distribution))
                 throw InputError(at(context, node, full),
                                  "the runway is drawn from a categorical distribution over " + runway_condition_list());
-            for (const auto& name : input.distribution.names) {
+            for (const auto& name : input.runway_conditions().names) {
                 try {
                     require_runway_condition(name, full);
                 } catch (const InputError& error) {
@@ -352,11 +352,11 @@ void read_inputs(const Context& context, const toml::table& inputs, Campaign& c)
             }
         } else {
             const ParameterInfo& info = require_parameter(k, at(context, key, full));
-            if (input.distribution.kind == DistributionKind::categorical)
+            if (std::holds_alternative<CategoricalDistribution>(input.distribution))
                 throw InputError(at(context, node, full), "a numeric parameter needs a numeric distribution");
             check_support(context, node, full, input.distribution, info.min_value, info.max_value, info.unit);
-            const Distribution& d = input.distribution;
-            if (info.kind == ParameterKind::count && !(d.kind == DistributionKind::fixed && d.value == std::floor(d.value)))
+            const auto* fixed = std::get_if<FixedDistribution>(&input.distribution);
+            if (info.kind == ParameterKind::count && !(fixed && fixed->value == std::floor(fixed->value)))
                 throw InputError(at(context, node, full),
                                  "takes whole numbers (" + std::string(info.unit) + "): give a fixed whole value");
         }
@@ -415,13 +415,13 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
                              " is below any rate a safety assessment states, and products of such probabilities "
                              "leave the range of doubles");
 
-    fault.onset_s = fixed_distribution(0.0);
+    fault.onset_s = FixedDistribution{0.0};
     if (const toml::node* node = t.get("onset_s")) {
         fault.onset_s = distribution(context, *node, prefix + ".onset_s");
         check_support(context, *node, prefix + ".onset_s", fault.onset_s, 0, 1e6, "s");
     }
     for (const auto& severity : info->severities) {
-        Distribution draw = fixed_distribution(severity.default_value);
+        Distribution draw = FixedDistribution{severity.default_value};
         if (const toml::node* node = t.get(severity.key)) {
             const std::string full = prefix + "." + std::string(severity.key);
             draw = distribution(context, *node, full);
@@ -433,11 +433,13 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
         const std::string mode_key = prefix + ".mode";
         const toml::node& mode = required(context, t, prefix, "mode");
         if (mode.is_string()) {
-            fault.mode = categorical_distribution({text(context, mode, mode_key)}, {1.0});
+            fault.mode = CategoricalDistribution{.names = {text(context, mode, mode_key)}, .weights = {1.0}};
         } else {
-            fault.mode = distribution(context, mode, mode_key);
-            if (fault.mode.kind != DistributionKind::categorical)
+            Distribution drawn = distribution(context, mode, mode_key);
+            auto* modes = std::get_if<CategoricalDistribution>(&drawn);
+            if (!modes)
                 throw InputError(at(context, mode, mode_key), "expected a mode name or a categorical over mode names");
+            fault.mode = std::move(*modes);
         }
         bool any_valued = false;
         for (const auto& name : fault.mode.names) {
@@ -445,7 +447,7 @@ void read_fault(const Context& context, const toml::table& t, std::size_t index,
             set_fault_parameter(probe, "mode", name, at(context, mode, mode_key));
             any_valued = any_valued || !info->modes[static_cast<std::size_t>(probe.mode)].value_unit.empty();
         }
-        Distribution value = fixed_distribution(0.0);
+        Distribution value = FixedDistribution{0.0};
         if (const toml::node* node = t.get("value")) {
             if (!any_valued)
                 throw InputError(at(context, *node, prefix + ".value"), "the mode(s) given take no value");

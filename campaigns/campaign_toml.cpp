@@ -1,8 +1,10 @@
 #include "campaign_toml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 #include <limits>
+#include <variant>
 
 #include "toml_input.h"
 
@@ -63,26 +65,29 @@ void check_keys(const Context& context, const toml::table& table, const std::str
     }
 }
 
-Distribution fixed_distribution(double value) { return Distribution{.kind = DistributionKind::fixed, .value = value}; }
+namespace {
 
-Distribution categorical_distribution(std::vector<std::string> names, std::vector<double> weights) {
-    return Distribution{.kind = DistributionKind::categorical, .names = std::move(names), .weights = std::move(weights)};
-}
-
-std::pair<double, double> distribution_support(const Distribution& d) {
-    switch (d.kind) {
-        case DistributionKind::fixed: return {d.value, d.value};
-        case DistributionKind::uniform:
-        case DistributionKind::loguniform: return {d.min, d.max};
-        case DistributionKind::normal: return {d.lower.value_or(-kInfinity), d.upper.value_or(kInfinity)};
-        case DistributionKind::lognormal: return {std::max(0.0, d.lower.value_or(0.0)), d.upper.value_or(kInfinity)};
-        case DistributionKind::categorical: return {0.0, 0.0};
+/// The smallest interval holding every value of each kind of distribution.
+struct Support {
+    using Interval = std::pair<double, double>;
+    Interval operator()(const FixedDistribution& d) const { return {d.value, d.value}; }
+    Interval operator()(const UniformDistribution& d) const { return {d.min, d.max}; }
+    Interval operator()(const LogUniformDistribution& d) const { return {d.min, d.max}; }
+    Interval operator()(const NormalDistribution& d) const {
+        return {d.truncation.lower.value_or(-kInfinity), d.truncation.upper.value_or(kInfinity)};
     }
-    return {-kInfinity, kInfinity};
-}
+    Interval operator()(const LogNormalDistribution& d) const {
+        return {std::max(0.0, d.truncation.lower.value_or(0.0)), d.truncation.upper.value_or(kInfinity)};
+    }
+    Interval operator()(const CategoricalDistribution& /*d*/) const { return {0.0, 0.0}; }
+};
+
+}  // namespace
+
+std::pair<double, double> distribution_support(const Distribution& d) { return std::visit(Support{}, d); }
 
 Distribution distribution(const Context& context, const toml::node& node, const std::string& key) {
-    if (node.is_number()) return fixed_distribution(number(context, node, key));
+    if (node.is_number()) return FixedDistribution{number(context, node, key)};
     const toml::table* table = node.as_table();
     if (!table)
         throw InputError(at(context, node, key),
@@ -117,8 +122,14 @@ Distribution distribution(const Context& context, const toml::node& node, const 
         if (!n) throw InputError(at(context, *body, body_key + "." + name), "missing (required)");
         return number(context, *n, body_key + "." + name);
     };
+    const auto truncation = [&] {
+        Truncation bounds;
+        if (const toml::node* b = table->get("min")) bounds.lower = number(context, *b, key + ".min");
+        if (const toml::node* b = table->get("max")) bounds.upper = number(context, *b, key + ".max");
+        return bounds;
+    };
     if (kind == "fixed") {
-        d = fixed_distribution(number(context, *body, body_key));
+        d = FixedDistribution{number(context, *body, body_key)};
     } else if (kind == "categorical") {
         const toml::table* t = body->as_table();
         if (!t) throw InputError(at(context, *body, body_key), "expected a table of name = weight");
@@ -128,28 +139,26 @@ Distribution distribution(const Context& context, const toml::node& node, const 
             names.emplace_back(name.str());
             weights.push_back(number(context, weight, body_key + "." + std::string(name.str())));
         }
-        d = categorical_distribution(std::move(names), std::move(weights));
+        d = CategoricalDistribution{.names = std::move(names), .weights = std::move(weights)};
     } else {
         const toml::table* t = body->as_table();
         if (!t) throw InputError(at(context, *body, body_key), "expected a table of the distribution's parameters");
         if (kind == "uniform" || kind == "loguniform") {
             check_keys(context, *t, body_key, {"min", "max"});
-            d.kind = kind == "uniform" ? DistributionKind::uniform : DistributionKind::loguniform;
-            d.min = field(*t, "min");
-            d.max = field(*t, "max");
+            const double min = field(*t, "min");
+            const double max = field(*t, "max");
+            if (kind == "uniform") {
+                d = UniformDistribution{.min = min, .max = max};
+            } else {
+                d = LogUniformDistribution{.min = min, .max = max};
+            }
         } else if (kind == "normal") {
             check_keys(context, *t, body_key, {"mean", "sd"});
-            d.kind = DistributionKind::normal;
-            d.mean = field(*t, "mean");
-            d.sd = field(*t, "sd");
+            d = NormalDistribution{.mean = field(*t, "mean"), .sd = field(*t, "sd"), .truncation = truncation()};
         } else {
             check_keys(context, *t, body_key, {"mu", "sigma"});
-            d.kind = DistributionKind::lognormal;
-            d.mu = field(*t, "mu");
-            d.sigma = field(*t, "sigma");
+            d = LogNormalDistribution{.mu = field(*t, "mu"), .sigma = field(*t, "sigma"), .truncation = truncation()};
         }
-        if (const toml::node* b = table->get("min")) d.lower = number(context, *b, key + ".min");
-        if (const toml::node* b = table->get("max")) d.upper = number(context, *b, key + ".max");
     }
     if (const auto problem = distribution_problem(d)) throw InputError(at(context, node, key), *problem);
     return d;

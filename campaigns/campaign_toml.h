@@ -32,10 +32,6 @@ std::string text(const Context& context, const toml::node& node, const std::stri
 /// { categorical = { name = weight, ... } }, { fixed = value }.
 Distribution distribution(const Context& context, const toml::node& node, const std::string& key);
 
-/// A fixed value as a distribution.
-Distribution fixed_distribution(double value);
-/// A categorical distribution.
-Distribution categorical_distribution(std::vector<std::string> names, std::vector<double> weights);
 /// The smallest interval holding every value the distribution can take (±inf when unbounded).
 std::pair<double, double> distribution_support(const Distribution& distribution);
 

@@ -11,14 +11,13 @@
 #include <set>
 #include <string_view>
 #include <utility>
+#include <variant>
 
 #include "atomic_file.h"
 #include "text.h"
 
 namespace isbs {
 namespace {
-
-using Problem = std::optional<std::string>;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
@@ -54,15 +53,23 @@ StandardInterval standard_interval(double a, double b) {
             boost::math::cdf(boost::math::complement(standard_normal(), b))};
 }
 
-/// The interval of a normal's or lognormal's truncation: a = (lower − mean)/sd or
-/// (log lower − mu)/sigma, likewise b; an absent bound is ∓∞, as is a lognormal bound <= 0.
-StandardInterval standard_interval(const Distribution& d) {
-    const auto standardise = [&d](double x) {
-        if (d.kind == DistributionKind::normal) return (x - d.mean) / d.sd;
-        return x > 0.0 ? (std::log(x) - d.mu) / d.sigma : -infinity;
-    };
-    return standard_interval(d.lower ? standardise(*d.lower) : -infinity,
-                             d.upper ? standardise(*d.upper) : infinity);
+/// The interval of a truncation in standard-normal units: a = standardise(lower),
+/// b = standardise(upper), an absent bound being ∓∞.
+template <class Standardise>
+StandardInterval standard_interval(const Truncation& truncation, Standardise standardise) {
+    return standard_interval(truncation.lower ? standardise(*truncation.lower) : -infinity,
+                             truncation.upper ? standardise(*truncation.upper) : infinity);
+}
+
+/// a = (lower − mean)/sd, b = (upper − mean)/sd.
+StandardInterval standard_interval(const NormalDistribution& d) {
+    return standard_interval(d.truncation, [&d](double x) { return (x - d.mean) / d.sd; });
+}
+
+/// a = (log lower − mu)/sigma, b = (log upper − mu)/sigma; a bound <= 0 is −∞.
+StandardInterval standard_interval(const LogNormalDistribution& d) {
+    return standard_interval(d.truncation,
+                             [&d](double x) { return x > 0.0 ? (std::log(x) - d.mu) / d.sigma : -infinity; });
 }
 
 /// P(a < Z < b) = Φ(b) − Φ(a) = Q(a) − Q(b).
@@ -79,126 +86,147 @@ double truncated_standard_quantile(const StandardInterval& interval, double u) {
     return boost::math::quantile(standard_normal(), p);
 }
 
-double clamp_to_truncation(const Distribution& d, double x) {
-    return std::clamp(x, d.lower.value_or(-infinity), d.upper.value_or(infinity));
+double clamp_to_truncation(const Truncation& truncation, double x) {
+    return std::clamp(x, truncation.lower.value_or(-infinity), truncation.upper.value_or(infinity));
 }
 
 /// `x` to 12 significant digits, so a sum such as 0.9700000000000001 reads "0.97".
 std::string rounded_text(double x) { return significant_text(x, 12); }
 
-std::string truncation_text(const Distribution& d) {
-    return (d.lower ? "[" + shortest_text(*d.lower) : std::string("(-inf")) + ", " +
-           (d.upper ? shortest_text(*d.upper) + "]" : std::string("inf)"));
+std::string truncation_text(const Truncation& truncation) {
+    return (truncation.lower ? "[" + shortest_text(*truncation.lower) : std::string("(-inf")) + ", " +
+           (truncation.upper ? shortest_text(*truncation.upper) + "]" : std::string("inf)"));
 }
 
-Problem first_non_finite(std::initializer_list<std::pair<std::string_view, double>> named_numbers) {
+/// " on [lower, upper]" when truncated, otherwise empty.
+std::string truncation_suffix(const Truncation& truncation) {
+    return truncation.lower || truncation.upper ? " on " + truncation_text(truncation) : "";
+}
+
+DistributionProblem first_non_finite(std::initializer_list<std::pair<std::string_view, double>> named_numbers) {
     for (const auto& [name, x] : named_numbers) {
         if (!std::isfinite(x)) return std::string(name) + " must be a finite number (it is " + shortest_text(x) + ")";
     }
     return std::nullopt;
 }
 
-Problem range_problem(const Distribution& d) {
-    if (auto problem = first_non_finite({{"min", d.min}, {"max", d.max}})) return problem;
-    if (d.kind == DistributionKind::loguniform && !(d.min > 0.0)) {
-        return "loguniform min must be positive (it is " + shortest_text(d.min) + ")";
-    }
-    if (!(d.min < d.max)) return "min must be below max (min " + shortest_text(d.min) + ", max " + shortest_text(d.max) + ")";
+/// Finite bounds with min < max, and min > 0 on a log scale.
+DistributionProblem range_problem(double min, double max, bool log_scale) {
+    if (auto problem = first_non_finite({{"min", min}, {"max", max}})) return problem;
+    if (log_scale && !(min > 0.0)) return "loguniform min must be positive (it is " + shortest_text(min) + ")";
+    if (!(min < max)) return "min must be below max (min " + shortest_text(min) + ", max " + shortest_text(max) + ")";
     return std::nullopt;
 }
 
-Problem truncation_problem(const Distribution& d) {
-    for (const auto& [name, bound] : {std::pair{"lower", d.lower}, std::pair{"upper", d.upper}}) {
+/// Finite bounds with lower < upper that leave probability mass.
+template <class LocationScale>
+DistributionProblem truncation_problem(const LocationScale& d) {
+    const Truncation& t = d.truncation;
+    for (const auto& [name, bound] : {std::pair{"lower", t.lower}, std::pair{"upper", t.upper}}) {
         if (bound && !std::isfinite(*bound)) {
             return std::string("truncation ") + name + " bound must be a finite number (it is " +
                    shortest_text(*bound) + ")";
         }
     }
-    if (d.lower && d.upper && !(*d.lower < *d.upper)) {
-        return "truncation lower bound must be below upper bound (lower " + shortest_text(*d.lower) + ", upper " +
-               shortest_text(*d.upper) + ")";
+    if (t.lower && t.upper && !(*t.lower < *t.upper)) {
+        return "truncation lower bound must be below upper bound (lower " + shortest_text(*t.lower) + ", upper " +
+               shortest_text(*t.upper) + ")";
     }
     if (!(probability_mass(standard_interval(d)) >= std::numeric_limits<double>::min())) {
-        return "truncation to " + truncation_text(d) + " leaves no probability mass";
+        return "truncation to " + truncation_text(t) + " leaves no probability mass";
     }
     return std::nullopt;
 }
 
-Problem normal_problem(const Distribution& d) {
-    const bool is_normal = d.kind == DistributionKind::normal;
-    const double location = is_normal ? d.mean : d.mu;
-    const double scale = is_normal ? d.sd : d.sigma;
-    if (auto problem = first_non_finite({{is_normal ? "mean" : "mu", location},
-                                         {is_normal ? "standard deviation" : "sigma", scale}})) {
-        return problem;
-    }
+/// A finite location and a finite positive scale, then the truncation's problem.
+template <class LocationScale>
+DistributionProblem location_scale_problem(const LocationScale& d, std::string_view location_name, double location,
+                                           std::string_view scale_name, double scale) {
+    if (auto problem = first_non_finite({{location_name, location}, {scale_name, scale}})) return problem;
     if (!(scale > 0.0)) return "standard deviation must be positive (it is " + shortest_text(scale) + ")";
     return truncation_problem(d);
 }
 
-Problem categorical_problem(const Distribution& d) {
-    if (d.names.empty()) return "categorical needs at least one category";
-    if (d.names.size() != d.weights.size()) {
-        return "categorical needs one weight per category (" + std::to_string(d.names.size()) + " categories, " +
-               std::to_string(d.weights.size()) + " weights)";
+}  // namespace
+
+DistributionProblem FixedDistribution::problem() const { return first_non_finite({{"value", value}}); }
+double FixedDistribution::quantile(double /*u*/) const { return value; }
+std::string FixedDistribution::describe() const { return "fixed(" + shortest_text(value) + ")"; }
+double FixedDistribution::expected_value() const { return value; }
+
+DistributionProblem UniformDistribution::problem() const { return range_problem(min, max, false); }
+double UniformDistribution::quantile(double u) const { return std::clamp(min + u * (max - min), min, max); }
+std::string UniformDistribution::describe() const {
+    return "uniform(min " + shortest_text(min) + ", max " + shortest_text(max) + ")";
+}
+double UniformDistribution::expected_value() const { return 0.5 * (min + max); }
+
+DistributionProblem LogUniformDistribution::problem() const { return range_problem(min, max, true); }
+double LogUniformDistribution::quantile(double u) const {
+    const double log_min = std::log(min);
+    return std::clamp(std::exp(log_min + u * (std::log(max) - log_min)), min, max);
+}
+std::string LogUniformDistribution::describe() const {
+    return "loguniform(min " + shortest_text(min) + ", max " + shortest_text(max) + ")";
+}
+double LogUniformDistribution::expected_value() const { return (max - min) / (std::log(max) - std::log(min)); }
+
+DistributionProblem NormalDistribution::problem() const {
+    return location_scale_problem(*this, "mean", mean, "standard deviation", sd);
+}
+double NormalDistribution::quantile(double u) const {
+    return clamp_to_truncation(truncation, mean + sd * truncated_standard_quantile(standard_interval(*this), u));
+}
+std::string NormalDistribution::describe() const {
+    return "normal(mean " + shortest_text(mean) + ", sd " + shortest_text(sd) + ")" + truncation_suffix(truncation);
+}
+double NormalDistribution::expected_value() const {
+    const StandardInterval interval = standard_interval(*this);
+    const double density_difference =
+        boost::math::pdf(standard_normal(), interval.a) - boost::math::pdf(standard_normal(), interval.b);
+    return mean + sd * density_difference / probability_mass(interval);
+}
+
+DistributionProblem LogNormalDistribution::problem() const {
+    return location_scale_problem(*this, "mu", mu, "sigma", sigma);
+}
+double LogNormalDistribution::quantile(double u) const {
+    return clamp_to_truncation(truncation, std::exp(mu + sigma * truncated_standard_quantile(standard_interval(*this), u)));
+}
+std::string LogNormalDistribution::describe() const {
+    return "lognormal(mu " + shortest_text(mu) + ", sigma " + shortest_text(sigma) + ")" +
+           truncation_suffix(truncation);
+}
+double LogNormalDistribution::expected_value() const {
+    const StandardInterval interval = standard_interval(*this);
+    const StandardInterval shifted = standard_interval(interval.a - sigma, interval.b - sigma);
+    // Combined in logs, so a huge exp(mu + sigma²/2) and a tiny mass ratio do not make inf · 0.
+    return std::exp(mu + 0.5 * sigma * sigma + std::log(probability_mass(shifted)) -
+                    std::log(probability_mass(interval)));
+}
+
+DistributionProblem CategoricalDistribution::problem() const {
+    if (names.empty()) return "categorical needs at least one category";
+    if (names.size() != weights.size()) {
+        return "categorical needs one weight per category (" + std::to_string(names.size()) + " categories, " +
+               std::to_string(weights.size()) + " weights)";
     }
     std::set<std::string_view> seen;
-    for (std::size_t i = 0; i < d.names.size(); ++i) {
-        const std::string& name = d.names[i];
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const std::string& name = names[i];
         if (!seen.insert(name).second) return "category " + name + " is listed twice";
         const std::string weight_name = "weight of " + name;
-        if (auto problem = first_non_finite({{weight_name, d.weights[i]}})) return problem;
-        if (d.weights[i] < 0.0) return weight_name + " must not be negative (it is " + shortest_text(d.weights[i]) + ")";
+        if (auto problem = first_non_finite({{weight_name, weights[i]}})) return problem;
+        if (weights[i] < 0.0) return weight_name + " must not be negative (it is " + shortest_text(weights[i]) + ")";
     }
-    const double total = std::accumulate(d.weights.begin(), d.weights.end(), 0.0);
+    const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
     if (!(std::fabs(total - 1.0) <= categorical_sum_tolerance)) {
         return "categorical weights must sum to 1 (they sum to " + rounded_text(total) + ")";
     }
     return std::nullopt;
 }
 
-}  // namespace
-
-std::optional<std::string> distribution_problem(const Distribution& distribution) {
-    switch (distribution.kind) {
-        case DistributionKind::fixed:
-            return first_non_finite({{"value", distribution.value}});
-        case DistributionKind::uniform:
-        case DistributionKind::loguniform:
-            return range_problem(distribution);
-        case DistributionKind::normal:
-        case DistributionKind::lognormal:
-            return normal_problem(distribution);
-        case DistributionKind::categorical:
-            break;
-    }
-    return categorical_problem(distribution);
-}
-
-double sample(const Distribution& distribution, double u) {
-    const Distribution& d = distribution;
-    switch (d.kind) {
-        case DistributionKind::fixed:
-            return d.value;
-        case DistributionKind::uniform:
-            return std::clamp(d.min + u * (d.max - d.min), d.min, d.max);
-        case DistributionKind::loguniform: {
-            const double log_min = std::log(d.min);
-            return std::clamp(std::exp(log_min + u * (std::log(d.max) - log_min)), d.min, d.max);
-        }
-        case DistributionKind::normal:
-            return clamp_to_truncation(d, d.mean + d.sd * truncated_standard_quantile(standard_interval(d), u));
-        case DistributionKind::lognormal:
-            return clamp_to_truncation(d, std::exp(d.mu + d.sigma * truncated_standard_quantile(standard_interval(d), u)));
-        case DistributionKind::categorical:
-            break;
-    }
-    return not_a_number;
-}
-
-std::size_t sample_category(const Distribution& distribution, double u) {
-    if (distribution.kind != DistributionKind::categorical) return 0;
-    const std::vector<double>& weights = distribution.weights;
+std::size_t CategoricalDistribution::category(double u) const {
     const double target = u * std::accumulate(weights.begin(), weights.end(), 0.0);
     double cumulative = 0.0;
     std::size_t last_possible = 0;
@@ -211,56 +239,32 @@ std::size_t sample_category(const Distribution& distribution, double u) {
     return last_possible;
 }
 
-std::string describe(const Distribution& distribution) {
-    const Distribution& d = distribution;
-    const std::string truncation = d.lower || d.upper ? " on " + truncation_text(d) : "";
-    switch (d.kind) {
-        case DistributionKind::fixed:
-            return "fixed(" + shortest_text(d.value) + ")";
-        case DistributionKind::uniform:
-            return "uniform(min " + shortest_text(d.min) + ", max " + shortest_text(d.max) + ")";
-        case DistributionKind::loguniform:
-            return "loguniform(min " + shortest_text(d.min) + ", max " + shortest_text(d.max) + ")";
-        case DistributionKind::normal:
-            return "normal(mean " + shortest_text(d.mean) + ", sd " + shortest_text(d.sd) + ")" + truncation;
-        case DistributionKind::lognormal:
-            return "lognormal(mu " + shortest_text(d.mu) + ", sigma " + shortest_text(d.sigma) + ")" + truncation;
-        case DistributionKind::categorical:
-            break;
-    }
+double CategoricalDistribution::quantile(double /*u*/) const { return not_a_number; }
+
+std::string CategoricalDistribution::describe() const {
     std::string text = "categorical(";
-    for (std::size_t i = 0; i < d.names.size() && i < d.weights.size(); ++i) {
-        text += (i == 0 ? "" : ", ") + d.names[i] + " " + shortest_text(d.weights[i]);
+    for (std::size_t i = 0; i < names.size() && i < weights.size(); ++i) {
+        text += (i == 0 ? "" : ", ") + names[i] + " " + shortest_text(weights[i]);
     }
     return text + ")";
 }
 
+double CategoricalDistribution::expected_value() const { return not_a_number; }
+
+DistributionProblem distribution_problem(const Distribution& distribution) {
+    return std::visit([](const auto& d) { return d.problem(); }, distribution);
+}
+
+double sample(const Distribution& distribution, double u) {
+    return std::visit([u](const auto& d) { return d.quantile(u); }, distribution);
+}
+
+std::string describe(const Distribution& distribution) {
+    return std::visit([](const auto& d) { return d.describe(); }, distribution);
+}
+
 double distribution_mean(const Distribution& distribution) {
-    const Distribution& d = distribution;
-    switch (d.kind) {
-        case DistributionKind::fixed:
-            return d.value;
-        case DistributionKind::uniform:
-            return 0.5 * (d.min + d.max);
-        case DistributionKind::loguniform:
-            return (d.max - d.min) / (std::log(d.max) - std::log(d.min));
-        case DistributionKind::normal: {
-            const StandardInterval interval = standard_interval(d);
-            const double density_difference =
-                boost::math::pdf(standard_normal(), interval.a) - boost::math::pdf(standard_normal(), interval.b);
-            return d.mean + d.sd * density_difference / probability_mass(interval);
-        }
-        case DistributionKind::lognormal: {
-            const StandardInterval interval = standard_interval(d);
-            const StandardInterval shifted = standard_interval(interval.a - d.sigma, interval.b - d.sigma);
-            // Combined in logs, so a huge exp(mu + sigma²/2) and a tiny mass ratio do not make inf · 0.
-            return std::exp(d.mu + 0.5 * d.sigma * d.sigma + std::log(probability_mass(shifted)) -
-                            std::log(probability_mass(interval)));
-        }
-        case DistributionKind::categorical:
-            break;
-    }
-    return not_a_number;
+    return std::visit([](const auto& d) { return d.expected_value(); }, distribution);
 }
 
 }  // namespace isbs

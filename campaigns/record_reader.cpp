@@ -12,7 +12,7 @@ RecordChecker::RecordChecker(const Campaign& campaign)
       codec_(campaign) {
     for (const CampaignInput& input : campaign.inputs) {
         if (input.is_runway()) {
-            input_ranges_.emplace_back(0.0, static_cast<double>(input.distribution.names.size()) - 1.0);
+            input_ranges_.emplace_back(0.0, static_cast<double>(input.runway_conditions().names.size()) - 1.0);
         } else {
             const ParameterInfo* info = find_parameter(input.key);
             input_ranges_.emplace_back(info->min_value, info->max_value);

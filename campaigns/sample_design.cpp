@@ -8,11 +8,17 @@
 namespace isbs {
 namespace {
 
-/// More than one value can come out of `d`.
-bool varies(const Distribution& d) {
-    if (d.kind == DistributionKind::fixed) return false;
-    if (d.kind != DistributionKind::categorical) return true;
+/// More than one category has a positive weight.
+bool varies(const CategoricalDistribution& d) {
     return std::count_if(d.weights.begin(), d.weights.end(), [](double w) { return w > 0; }) > 1;
+}
+
+/// More than one value can come out of `d`: any kind but fixed, and a categorical
+/// with more than one category of positive weight.
+bool varies(const Distribution& d) {
+    if (std::holds_alternative<FixedDistribution>(d)) return false;
+    const auto* categorical = std::get_if<CategoricalDistribution>(&d);
+    return !categorical || varies(*categorical);
 }
 
 double stream_uniform(unsigned long long seed, std::uint64_t stream, long index) {

@@ -8,8 +8,9 @@ namespace isbs {
 
 double set_input(const CampaignInput& input, double u, RunSpec& spec) {
     if (input.is_runway()) {
-        const std::size_t category = sample_category(input.distribution, u);
-        spec.runway = input.distribution.names[category];
+        const CategoricalDistribution& conditions = input.runway_conditions();
+        const std::size_t category = conditions.category(u);
+        spec.runway = conditions.names[category];
         return static_cast<double>(category);
     }
     const double value = isbs::sample(input.distribution, u);
@@ -68,7 +69,7 @@ void RunSampler::sample(const Stratum& stratum, long run, SampledRun& out) const
             }
         }
         if (!fault.mode.names.empty()) {
-            const std::string& mode = fault.mode.names[sample_category(fault.mode, u())];
+            const std::string& mode = fault.mode.names[fault.mode.category(u())];
             set_fault_parameter(spec, "mode", mode, {});
             const SensorModeInfo& info = fault_info(fault.kind).modes[static_cast<std::size_t>(spec.mode)];
             if (info.value_unit.empty()) spec.mode_value = 0.0;  // stuck, dropout: no value

@@ -13,8 +13,8 @@ namespace isbs {
 namespace {
 
 double standard_normal(RandomStream& stream) {
-    static const Distribution standard{.kind = DistributionKind::normal, .mean = 0.0, .sd = 1.0};
-    return sample(standard, stream.uniform());
+    static const NormalDistribution standard{.mean = 0.0, .sd = 1.0};
+    return standard.quantile(stream.uniform());
 }
 
 bool whole(double x) { return std::abs(x - std::round(x)) < 1e-9 * std::max(1.0, std::abs(x)); }

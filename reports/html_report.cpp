@@ -137,7 +137,7 @@ void write_campaign(std::ostream& out, const Campaign& c) {
     for (const auto& f : c.faults) {
         out << "<tr><td>" << f.name << "</td><td class=n>" << html_number(f.probability) << "</td><td>"
             << xml_escape(describe(f.onset_s)) << "</td><td>";
-        if (!f.mode.names.empty()) out << "mode " << xml_escape(describe(f.mode)) << "; ";
+        if (!f.mode.names.empty()) out << "mode " << xml_escape(f.mode.describe()) << "; ";
         for (const auto& p : f.parameters) out << p.key << " " << xml_escape(describe(p.distribution)) << "; ";
         out << "</td></tr>";
     }

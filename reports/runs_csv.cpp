@@ -42,7 +42,7 @@ std::vector<std::string> run_cells(const Campaign& campaign, const std::vector<S
         shortest_text(r.weight)};
     for (std::size_t i = 0; i < campaign.inputs.size(); ++i) {
         const CampaignInput& input = campaign.inputs[i];
-        cells.push_back(input.is_runway() ? input.distribution.names[static_cast<std::size_t>(r.inputs[i])]
+        cells.push_back(input.is_runway() ? input.runway_conditions().names[static_cast<std::size_t>(r.inputs[i])]
                                           : shortest_text(r.inputs[i]));
     }
     for (std::size_t f = 0; f < campaign.faults.size(); ++f) {

@@ -21,8 +21,13 @@
 
 namespace {
 
+using isbs::CategoricalDistribution;
 using isbs::Distribution;
-using isbs::DistributionKind;
+using isbs::FixedDistribution;
+using isbs::LogNormalDistribution;
+using isbs::LogUniformDistribution;
+using isbs::NormalDistribution;
+using isbs::UniformDistribution;
 
 constexpr std::uint64_t campaign_seed = 20261214;
 constexpr double smallest_uniform = 0x1p-53;        // open_unit_interval(0)
@@ -44,17 +49,22 @@ double midpoint_mean(const Distribution& d, std::size_t n) {
     return sum / static_cast<double>(n);
 }
 
-Distribution normal(double mean, double sd, std::optional<double> lower = {}, std::optional<double> upper = {}) {
-    return {.kind = DistributionKind::normal, .mean = mean, .sd = sd, .lower = lower, .upper = upper};
+NormalDistribution normal(double mean, double sd, std::optional<double> lower = {}, std::optional<double> upper = {}) {
+    return {.mean = mean, .sd = sd, .truncation = {.lower = lower, .upper = upper}};
 }
 
-Distribution lognormal(double mu, double sigma, std::optional<double> lower = {}, std::optional<double> upper = {}) {
-    return {.kind = DistributionKind::lognormal, .mu = mu, .sigma = sigma, .lower = lower, .upper = upper};
+LogNormalDistribution lognormal(double mu, double sigma, std::optional<double> lower = {},
+                                std::optional<double> upper = {}) {
+    return {.mu = mu, .sigma = sigma, .truncation = {.lower = lower, .upper = upper}};
 }
 
-Distribution categorical(std::vector<std::string> names, std::vector<double> weights) {
-    return {.kind = DistributionKind::categorical, .names = std::move(names), .weights = std::move(weights)};
+CategoricalDistribution categorical(std::vector<std::string> names, std::vector<double> weights) {
+    return {.names = std::move(names), .weights = std::move(weights)};
 }
+
+/// `D` draws a category index: only a categorical does.
+template <class D>
+constexpr bool draws_categories = requires(const D& d) { d.category(0.5); };
 
 }  // namespace
 
@@ -141,10 +151,10 @@ TEST_CASE("uniform() is inside (0, 1) with mean 1/2 and variance 1/12", "[random
 }
 
 TEST_CASE("inverse CDFs give the known quantiles", "[distributions]") {
-    CHECK(isbs::sample({.kind = DistributionKind::fixed, .value = 5600}, 0.3) == 5600);
-    CHECK(isbs::sample({.kind = DistributionKind::uniform, .min = 2, .max = 6}, 0.25) == 3);
-    CHECK(isbs::sample({.kind = DistributionKind::loguniform, .min = 1, .max = 100}, 0.5) == Approx(10).epsilon(1e-14));
-    CHECK(isbs::sample({.kind = DistributionKind::loguniform, .min = 1e-6, .max = 1e-3}, 2.0 / 3.0) ==
+    CHECK(isbs::sample(FixedDistribution{.value = 5600}, 0.3) == 5600);
+    CHECK(isbs::sample(UniformDistribution{.min = 2, .max = 6}, 0.25) == 3);
+    CHECK(isbs::sample(LogUniformDistribution{.min = 1, .max = 100}, 0.5) == Approx(10).epsilon(1e-14));
+    CHECK(isbs::sample(LogUniformDistribution{.min = 1e-6, .max = 1e-3}, 2.0 / 3.0) ==
           Approx(1e-4).epsilon(1e-13));
 
     const Distribution standard = normal(0, 1);
@@ -185,16 +195,16 @@ TEST_CASE("truncated normals stay in their bounds and have the exact truncated m
         CHECK(midpoint_mean(half, cells) == Approx(half_normal_mean).epsilon(1e-6));  // unbounded above: slower
     }
     SECTION("asymmetric and one-sided truncations") {
-        for (const Distribution& d :
+        for (const NormalDistribution& d :
              {normal(5600, 280, 5000.0, 6000.0), normal(5600, 280, 5800.0), normal(5600, 280, {}, 5300.0)}) {
-            INFO(isbs::describe(d));
-            const double lower = d.lower.value_or(-std::numeric_limits<double>::infinity());
-            const double upper = d.upper.value_or(std::numeric_limits<double>::infinity());
+            INFO(d.describe());
+            const double lower = d.truncation.lower.value_or(-std::numeric_limits<double>::infinity());
+            const double upper = d.truncation.upper.value_or(std::numeric_limits<double>::infinity());
             for (const double u : midpoint_grid(1000)) {
                 const double x = isbs::sample(d, u);
                 CHECK((x >= lower && x <= upper));
             }
-            const double tolerance = d.lower && d.upper ? 1e-10 : 1e-7;
+            const double tolerance = d.truncation.lower && d.truncation.upper ? 1e-10 : 1e-7;
             CHECK(midpoint_mean(d, cells) == Approx(isbs::distribution_mean(d)).epsilon(tolerance));
         }
     }
@@ -236,33 +246,34 @@ TEST_CASE("lognormal, uniform and loguniform means on a u grid", "[distributions
     }
     CHECK(midpoint_mean(truncated, cells) == Approx(isbs::distribution_mean(truncated)).epsilon(1e-10));
 
-    const Distribution uniform{.kind = DistributionKind::uniform, .min = 4800, .max = 6400};
+    const Distribution uniform = UniformDistribution{.min = 4800, .max = 6400};
     CHECK(isbs::distribution_mean(uniform) == 5600);
     CHECK(midpoint_mean(uniform, cells) == Approx(5600).epsilon(1e-14));
 
-    const Distribution loguniform{.kind = DistributionKind::loguniform, .min = 1, .max = std::numbers::e};
+    const Distribution loguniform = LogUniformDistribution{.min = 1, .max = std::numbers::e};
     CHECK(isbs::distribution_mean(loguniform) == Approx(std::numbers::e - 1).epsilon(1e-15));
     CHECK(midpoint_mean(loguniform, cells) == Approx(std::numbers::e - 1).epsilon(1e-10));
 }
 
 TEST_CASE("categorical indices on a u grid have the weights' frequencies", "[distributions]") {
-    const Distribution runway = categorical({"dry", "wet", "snow", "icy"}, {0.8, 0.15, 0.04, 0.01});
+    const CategoricalDistribution runway = categorical({"dry", "wet", "snow", "icy"}, {0.8, 0.15, 0.04, 0.01});
     REQUIRE_FALSE(isbs::distribution_problem(runway));
     std::vector<int> counts(4, 0);
-    for (const double u : midpoint_grid(10'000)) ++counts.at(isbs::sample_category(runway, u));
+    for (const double u : midpoint_grid(10'000)) ++counts.at(runway.category(u));
     CHECK(counts == std::vector<int>{8000, 1500, 400, 100});
-    CHECK(isbs::sample_category(runway, largest_uniform) == 3);
+    CHECK(runway.category(largest_uniform) == 3);
 
-    const Distribution with_impossible = categorical({"never", "a", "also never", "b", "last never"}, {0, 0.5, 0, 0.5, 0});
+    const CategoricalDistribution with_impossible = categorical({"never", "a", "also never", "b", "last never"}, {0, 0.5, 0, 0.5, 0});
     REQUIRE_FALSE(isbs::distribution_problem(with_impossible));
-    CHECK(isbs::sample_category(with_impossible, smallest_uniform) == 1);
-    CHECK(isbs::sample_category(with_impossible, 0.49) == 1);
-    CHECK(isbs::sample_category(with_impossible, 0.51) == 3);
-    CHECK(isbs::sample_category(with_impossible, largest_uniform) == 3);
+    CHECK(with_impossible.category(smallest_uniform) == 1);
+    CHECK(with_impossible.category(0.49) == 1);
+    CHECK(with_impossible.category(0.51) == 3);
+    CHECK(with_impossible.category(largest_uniform) == 3);
 
     CHECK(std::isnan(isbs::sample(runway, 0.5)));
     CHECK(std::isnan(isbs::distribution_mean(runway)));
-    CHECK(isbs::sample_category(normal(0, 1), 0.9) == 0);
+    static_assert(draws_categories<CategoricalDistribution>);
+    static_assert(!draws_categories<NormalDistribution> && !draws_categories<Distribution>);
 }
 
 TEST_CASE("distribution_problem names every impossible distribution", "[distributions]") {
@@ -270,12 +281,12 @@ TEST_CASE("distribution_problem names every impossible distribution", "[distribu
     const double inf = std::numeric_limits<double>::infinity();
     const auto problem = [](const Distribution& d) { return isbs::distribution_problem(d).value_or("(none)"); };
 
-    CHECK(problem({.kind = DistributionKind::fixed, .value = nan}) == "value must be a finite number (it is nan)");
-    CHECK(problem({.kind = DistributionKind::uniform, .min = 2, .max = 2}) == "min must be below max (min 2, max 2)");
-    CHECK(problem({.kind = DistributionKind::uniform, .min = 0, .max = inf}) == "max must be a finite number (it is inf)");
-    CHECK(problem({.kind = DistributionKind::loguniform, .min = 0, .max = 1}) ==
+    CHECK(problem(FixedDistribution{.value = nan}) == "value must be a finite number (it is nan)");
+    CHECK(problem(UniformDistribution{.min = 2, .max = 2}) == "min must be below max (min 2, max 2)");
+    CHECK(problem(UniformDistribution{.min = 0, .max = inf}) == "max must be a finite number (it is inf)");
+    CHECK(problem(LogUniformDistribution{.min = 0, .max = 1}) ==
           "loguniform min must be positive (it is 0)");
-    CHECK(problem({.kind = DistributionKind::loguniform, .min = 3, .max = 1}) == "min must be below max (min 3, max 1)");
+    CHECK(problem(LogUniformDistribution{.min = 3, .max = 1}) == "min must be below max (min 3, max 1)");
 
     CHECK(problem(normal(0, 0)) == "standard deviation must be positive (it is 0)");
     CHECK(problem(lognormal(0, -0.5)) == "standard deviation must be positive (it is -0.5)");
@@ -303,9 +314,9 @@ TEST_CASE("distribution_problem names every impossible distribution", "[distribu
 }
 
 TEST_CASE("describe gives short report text", "[distributions]") {
-    CHECK(isbs::describe({.kind = DistributionKind::fixed, .value = 5600}) == "fixed(5600)");
-    CHECK(isbs::describe({.kind = DistributionKind::uniform, .min = 4800, .max = 6400}) == "uniform(min 4800, max 6400)");
-    CHECK(isbs::describe({.kind = DistributionKind::loguniform, .min = 1e-6, .max = 0.001}) ==
+    CHECK(isbs::describe(FixedDistribution{.value = 5600}) == "fixed(5600)");
+    CHECK(isbs::describe(UniformDistribution{.min = 4800, .max = 6400}) == "uniform(min 4800, max 6400)");
+    CHECK(isbs::describe(LogUniformDistribution{.min = 1e-6, .max = 0.001}) ==
           "loguniform(min 1e-06, max 0.001)");
     CHECK(isbs::describe(normal(5600, 280)) == "normal(mean 5600, sd 280)");
     CHECK(isbs::describe(normal(5600, 280, 4800.0, 6400.0)) == "normal(mean 5600, sd 280) on [4800, 6400]");
