@@ -76,6 +76,10 @@ struct CampaignFault {
     CategoricalDistribution mode;    ///< sensor faults: over mode names (fixed mode: one name); others: none
 };
 
+/// The runs a criterion's statistic is taken over, as `stratum = "all"` or `"no-fault"`
+/// names them: every run, or only the runs in which no fault is present.
+enum class CriterionStratum { all, no_fault };
+
 struct Criterion {
     std::string name;
     Metric metric;
@@ -85,7 +89,7 @@ struct Criterion {
     std::optional<double> max;
     std::optional<double> min;
     double confidence;
-    std::string stratum;             ///< "" = all runs; "no-fault" = runs without faults
+    std::optional<CriterionStratum> stratum;  ///< as given; not given = all runs
     std::optional<Configuration> configuration;  ///< nullopt: must hold in every configuration
     int line = 0;                    ///< where it was declared
 };
@@ -135,6 +139,8 @@ struct Campaign {
 };
 
 std::string_view mode_name(CampaignMode mode);
+/// "all" or "no-fault", as the campaign file and the reports spell it.
+std::string_view criterion_stratum_name(CriterionStratum stratum);
 std::string_view design_name(SampleDesign design);
 
 }  // namespace isbs

@@ -556,16 +556,18 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
             throw InputError(at(context, *node, prefix + ".confidence"), "allowed range [0.5, 0.999999]");
     }
     if (const toml::node* node = t.get("stratum")) {
-        criterion.stratum = text(context, *node, prefix + ".stratum");
-        if (criterion.stratum != "no-fault" && criterion.stratum != "all")
-            throw InputError(at(context, *node, prefix + ".stratum"), "unknown stratum '" + criterion.stratum +
-                                                                          "' (strata: all, no-fault)");
+        const std::string name = text(context, *node, prefix + ".stratum");
+        for (const CriterionStratum stratum : {CriterionStratum::all, CriterionStratum::no_fault})
+            if (criterion_stratum_name(stratum) == name) criterion.stratum = stratum;
+        if (!criterion.stratum)
+            throw InputError(at(context, *node, prefix + ".stratum"),
+                             "unknown stratum '" + name + "' (strata: all, no-fault)");
         // Only the distributions and P(overrun) are taken over a selection of runs.
         if (!criterion.metric.takes_stratum())
             throw InputError(at(context, *node, prefix + ".stratum"),
                              criterion.metric.name + " takes no stratum (stratum applies to overrun_probability and the "
                                                 "stop_distance_* and brake_pressure_* statistics)");
-        if (criterion.stratum == "no-fault")
+        if (criterion.stratum == CriterionStratum::no_fault)
             for (std::size_t f = 0; f < c.faults.size(); ++f)
                 if (c.faults[f].probability == 1.0)
                     throw InputError(at(context, *node, prefix + ".stratum"),
@@ -594,6 +596,14 @@ std::string_view mode_name(CampaignMode mode) {
         case CampaignMode::importance: return "importance";
         case CampaignMode::sensitivity: return "sensitivity";
         case CampaignMode::subset: return "subset";
+    }
+    return "unknown";
+}
+
+std::string_view criterion_stratum_name(CriterionStratum stratum) {
+    switch (stratum) {
+        case CriterionStratum::all: return "all";
+        case CriterionStratum::no_fault: return "no-fault";
     }
     return "unknown";
 }

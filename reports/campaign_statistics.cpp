@@ -136,7 +136,7 @@ CriterionResult evaluate(const Campaign& campaign, const std::vector<Stratum>& s
                          const Criterion& criterion) {
     CriterionResult result{.criterion = &criterion, .configuration = stats.configuration};
     const Metric& m = criterion.metric;
-    const bool no_fault = criterion.stratum == "no-fault";
+    const bool no_fault = criterion.stratum == CriterionStratum::no_fault;
     const double per = criterion.per == CriterionPer::flight_hour ? 1.0 / campaign.flight_hours : 1.0;
     if (m.is_probability()) {
         const CombinationScope scope = metric_scope(campaign, m.info->scope, no_fault, stats.configuration);

@@ -75,7 +75,7 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
         if (r.criterion->min) limit += (limit.empty() ? "" : ", ") + std::string("≥ ") + html_number(*r.criterion->min);
         if (r.criterion->per == CriterionPer::flight_hour) limit += " per flight hour";
         out << "<tr><td>" << xml_escape(r.criterion->name) << "</td><td>" << config_id(r.configuration) << "</td><td><code>"
-            << r.criterion->metric.name << "</code>" << (r.criterion->stratum.empty() ? "" : " (" + r.criterion->stratum + ")")
+            << r.criterion->metric.name << "</code>" << (r.criterion->stratum ? " (" + std::string(criterion_stratum_name(*r.criterion->stratum)) + ")" : "")
             << "</td><td class=n>" << (r.undefined.empty() ? html_number(r.value) : xml_escape(r.undefined))
             << "</td><td class=n>" << (r.bound ? html_number(*r.bound) : "–")
             << (r.cov ? " <span class=dim>(estimate × (1 ± " + html_number(kSubsetCovMargin) + " CoV), CoV " + html_number(*r.cov) +

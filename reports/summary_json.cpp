@@ -271,7 +271,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
         }
         if (r.criterion->max) cj["max"] = *r.criterion->max;
         if (r.criterion->min) cj["min"] = *r.criterion->min;
-        if (!r.criterion->stratum.empty()) cj["stratum"] = r.criterion->stratum;
+        if (r.criterion->stratum) cj["stratum"] = criterion_stratum_name(*r.criterion->stratum);
         if (!r.criterion->input.empty()) cj["input"] = r.criterion->input;
         if (!r.criterion->output.empty()) cj["output"] = r.criterion->output;
         if (!r.cov) cj["confidence"] = r.criterion->confidence;
