@@ -47,6 +47,8 @@ struct CampaignInput {
     std::string key;                 ///< parameter key, or "runway"
     Distribution distribution;
     bool is_runway() const { return key == "runway"; }
+    /// A runway input's conditions (parsing rejects any other distribution for it).
+    const CategoricalDistribution& runway_conditions() const { return std::get<CategoricalDistribution>(distribution); }
 };
 
 /// A distribution or fixed value of one fault parameter (a severity, or a sensor's `value`).
@@ -71,8 +73,12 @@ struct CampaignFault {
     double probability;              ///< per landing: 0 or in [kMinFaultProbability, 1]
     Distribution onset_s;            ///< fixed 0 when not given
     std::vector<FaultParameterDraw> parameters;
-    Distribution mode;               ///< sensor faults: categorical over mode names (fixed mode: one name)
+    CategoricalDistribution mode;    ///< sensor faults: over mode names (fixed mode: one name); others: none
 };
+
+/// The runs a criterion's statistic is taken over, as `stratum = "all"` or `"no-fault"`
+/// names them: every run, or only the runs in which no fault is present.
+enum class CriterionStratum { all, no_fault };
 
 struct Criterion {
     std::string name;
@@ -83,7 +89,7 @@ struct Criterion {
     std::optional<double> max;
     std::optional<double> min;
     double confidence;
-    std::string stratum;             ///< "" = all runs; "no-fault" = runs without faults
+    std::optional<CriterionStratum> stratum;  ///< as given; not given = all runs
     std::optional<Configuration> configuration;  ///< nullopt: must hold in every configuration
     int line = 0;                    ///< where it was declared
 };
@@ -133,6 +139,8 @@ struct Campaign {
 };
 
 std::string_view mode_name(CampaignMode mode);
+/// "all" or "no-fault", as the campaign file and the reports spell it.
+std::string_view criterion_stratum_name(CriterionStratum stratum);
 std::string_view design_name(SampleDesign design);
 
 }  // namespace isbs
