@@ -147,7 +147,7 @@ std::vector<long> allocate_runs(const Campaign& campaign, const std::vector<Stra
         if (problem.budget <= 0)
             throw InputError({campaign.file, 0, "campaign.target_upper"},
                              "unreachable in " + std::string(configuration_info(configuration).id) +
-                                 ": the fault combinations beyond max_order = " + std::to_string(campaign.max_order) +
+                                 ": the fault combinations beyond max_order = " + std::to_string(campaign.settings<StratifiedSettings>().max_order) +
                                  " alone weigh " + significant_text(residual, 6) + " per landing, the target is " +
                                  significant_text(target, 6) + " per landing; raise max_order");
         if (problem.strata.empty()) continue;  // no fault acts there: the failure risk is exactly 0

@@ -12,21 +12,11 @@
 #include "distribution.h"
 #include "fault_catalogue.h"
 #include "metric.h"
+#include "mode_settings.h"
 #include "scenario.h"
 #include "subset_simulation.h"
 
 namespace isbs {
-
-/// How runs are drawn and estimated (campaigns/README.md "Modes"): plain Monte Carlo
-/// (with a random, Latin-hypercube or Sobol' design), fault strata, importance sampling
-/// of faults, a pick-freeze design for Sobol' sensitivity indices, or subset
-/// simulation of the fault-free overrun.
-enum class CampaignMode { monte_carlo, stratified, importance, sensitivity, subset };
-
-/// Where a monte-carlo campaign's uniforms come from (sample_design.h): independent
-/// streams, or R independent randomisations of a Latin hypercube or a scrambled Sobol'
-/// sequence.
-enum class SampleDesign { random, lhs, sobol };
 
 enum class CriterionPer { landing, flight_hour };
 
@@ -110,16 +100,7 @@ struct Campaign {
     unsigned long long seed = 0;
     double runway_length_m = 0;
     double overrun_margin_m = 0;     ///< a run ends once it is this far past the runway end
-    CampaignMode mode = CampaignMode::monte_carlo;
-    SampleDesign design = SampleDesign::random;   ///< monte-carlo
-    int replicates = 1;              ///< independent randomisations of an lhs or sobol design (runs / replicates each)
-    long base_samples = 0;           ///< sensitivity: N base rows, runs = N (d + 2) with d uncertain draws
-    long bootstrap_resamples = 1000; ///< sensitivity: for the indices' intervals
-    int max_order = 2;               ///< stratified
-    double bias = 1000;              ///< importance: q = min(bias p, importance_cap)
-    double importance_cap = 0.5;
-    /// subset: N, p0, max_levels and w of P(stop distance > runway, no fault); its seed is `seed`
-    SubsetSettings subset;
+    ModeSettings mode_settings;      ///< the mode and its settings (subset: its seed is `seed`)
     double flight_hours = 2;         ///< flight hours per landing
     double major_factor = 1.5;       ///< a stop beyond this × the fault-free distance is a major failure condition
     double confidence = 0.95;
@@ -129,13 +110,31 @@ struct Campaign {
     std::vector<CampaignFault> faults;
     std::vector<Criterion> criteria;
 
+    CampaignMode mode() const { return mode_of(mode_settings); }
+    /// The campaign is in the mode whose settings are `Settings`.
+    template <class Settings>
+    bool in_mode() const { return std::holds_alternative<Settings>(mode_settings); }
+    /// The settings of mode `Settings`, or nullptr in another mode.
+    template <class Settings>
+    const Settings* settings_if() const { return std::get_if<Settings>(&mode_settings); }
+    /// The settings of mode `Settings`, which must be the campaign's.
+    template <class Settings>
+    const Settings& settings() const { return std::get<Settings>(mode_settings); }
+
     /// Faults drawn at their own probabilities and every run weighing the same
     /// (monte-carlo and sensitivity modes): the rows are a plain sample.
-    bool plain_sampling() const { return mode == CampaignMode::monte_carlo || mode == CampaignMode::sensitivity; }
+    bool plain_sampling() const {
+        return in_mode<MonteCarloSettings>() || in_mode<SensitivitySettings>();
+    }
     /// An lhs or sobol design: intervals come from its independent replicates.
-    bool replicated_design() const { return mode == CampaignMode::monte_carlo && design != SampleDesign::random; }
+    bool replicated_design() const {
+        const auto* monte_carlo = settings_if<MonteCarloSettings>();
+        return monte_carlo && monte_carlo->design != SampleDesign::random;
+    }
+    /// The replicates of a replicated design.
+    int replicates() const { return settings<MonteCarloSettings>().replicates; }
     /// The replicate run k belongs to (replicated designs: runs / replicates runs each).
-    int replicate_of(long run) const { return static_cast<int>(run / (runs / replicates)); }
+    int replicate_of(long run) const { return static_cast<int>(run / (runs / replicates())); }
 };
 
 std::string_view mode_name(CampaignMode mode);

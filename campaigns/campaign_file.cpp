@@ -104,19 +104,21 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
                              " characters, and only letters A-Z a-z, digits 0-9, '-', '_' and '.' (it names the "
                              "output folder out/<name>)");
     if (const toml::node* node = t.get("mode"))
-        c.mode = choice<CampaignMode>(context, *node, "campaign.mode", "mode", "modes",
-                        {{"monte-carlo", CampaignMode::monte_carlo}, {"stratified", CampaignMode::stratified},
-                         {"importance", CampaignMode::importance}, {"sensitivity", CampaignMode::sensitivity},
-                         {"subset", CampaignMode::subset}});
+        c.mode_settings = choice<ModeSettings>(context, *node, "campaign.mode", "mode", "modes",
+                                               {{"monte-carlo", MonteCarloSettings{}},
+                                                {"stratified", StratifiedSettings{}},
+                                                {"importance", ImportanceSettings{}},
+                                                {"sensitivity", SensitivitySettings{}},
+                                                {"subset", SubsetSettings{}}});
     if (const toml::node* node = t.get("allocation"))
         c.allocation = choice<RunAllocation>(context, *node, "campaign.allocation", "allocation", "allocations",
                               {{"equal", RunAllocation::equal}, {"target", RunAllocation::target}});
-    if (c.mode == CampaignMode::sensitivity) {
+    if (c.in_mode<SensitivitySettings>()) {
         if (const toml::node* node = t.get("runs"))
             throw InputError(at(context, *node, "campaign.runs"),
                              "not in mode = \"sensitivity\": give base_samples N, the campaign then runs N (d + 2) "
                              "landings for its d uncertain draws");
-    } else if (c.allocation == RunAllocation::equal && c.mode != CampaignMode::subset) {
+    } else if (c.allocation == RunAllocation::equal && !c.in_mode<SubsetSettings>()) {
         c.runs = integer(context, required(context, t, "campaign", "runs"), "campaign.runs", 1, 100000000);
     } else if (const toml::node* node = t.get("runs"); node && c.allocation == RunAllocation::target) {
         throw InputError(at(context, *node, "campaign.runs"),
@@ -138,8 +140,10 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
     positive("runway_length_m", c.runway_length_m, 1, 1e5);
     c.overrun_margin_m = 100;
     positive("overrun_margin_m", c.overrun_margin_m, 0, 1e5);
-    positive("bias", c.bias, 1, 1e9);
-    positive("importance_cap", c.importance_cap, 1e-6, 0.99);
+    ImportanceSettings importance;
+    positive("bias", importance.bias, 1, 1e9);
+    positive("importance_cap", importance.cap, 1e-6, 0.99);
+    if (c.in_mode<ImportanceSettings>()) c.mode_settings = importance;
     positive("flight_hours", c.flight_hours, 1e-3, 1e3);
     positive("major_factor", c.major_factor, 1, 100);
     positive("confidence", c.confidence, 0.5, 0.999999);
@@ -156,12 +160,12 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
     }
 
     if (const toml::node* node = t.get("max_order")) {
-        if (c.mode != CampaignMode::stratified)
-            throw InputError(at(context, *node, "campaign.max_order"), "only for mode = \"stratified\"");
-        c.max_order = static_cast<int>(integer(context, *node, "campaign.max_order", 0, 4));
+        auto* stratified = std::get_if<StratifiedSettings>(&c.mode_settings);
+        if (!stratified) throw InputError(at(context, *node, "campaign.max_order"), "only for mode = \"stratified\"");
+        stratified->max_order = static_cast<int>(integer(context, *node, "campaign.max_order", 0, 4));
     }
     for (const char* key : {"bias", "importance_cap"})
-        if (const toml::node* node = t.get(key); node && c.mode != CampaignMode::importance)
+        if (const toml::node* node = t.get(key); node && !c.in_mode<ImportanceSettings>())
             throw InputError(at(context, *node, std::string("campaign.") + key), "only for mode = \"importance\"");
 
     c.configurations = {Configuration::isbs};
@@ -172,7 +176,8 @@ void read_campaign_table(const Context& context, const toml::table& t, Campaign&
 /// The keys of mode = "subset" (subset_simulation.h), which only it has; it takes no
 /// run count (its cost is adaptive) and no stopping rule.
 void read_subset(const Context& context, const toml::table& t, Campaign& c) {
-    const bool subset = c.mode == CampaignMode::subset;
+    auto* settings = std::get_if<SubsetSettings>(&c.mode_settings);
+    const bool subset = settings != nullptr;
     const auto given = [&](const char* key) -> const toml::node* {
         const toml::node* node = t.get(key);
         if (node && !subset)
@@ -189,7 +194,7 @@ void read_subset(const Context& context, const toml::table& t, Campaign& c) {
             throw InputError(at(context, *node, std::string("campaign.") + key),
                              "not with mode = \"subset\": its cost is adaptive (samples_per_level landings a level, "
                              "until the runway is reached or max_levels)");
-    SubsetSettings& s = c.subset;
+    SubsetSettings& s = *settings;
     s.seed = c.seed;
     if (samples) s.samples_per_level = integer(context, *samples, "campaign.samples_per_level", 2, 100000000);
     if (levels) s.max_levels = static_cast<int>(integer(context, *levels, "campaign.max_levels", 1, 1000));
@@ -221,7 +226,7 @@ void read_allocation(const Context& context, const toml::table& t, Campaign& c) 
         const toml::node* node = t.get(key);
         if (!node) continue;
         const std::string full = std::string("campaign.") + key;
-        if (c.mode != CampaignMode::stratified) throw InputError(at(context, *node, full), "only for mode = \"stratified\"");
+        if (!c.in_mode<StratifiedSettings>()) throw InputError(at(context, *node, full), "only for mode = \"stratified\"");
         if (!target && std::string_view(key) != "allocation")
             throw InputError(at(context, *node, full), "only for allocation = \"target\"");
     }
@@ -252,47 +257,48 @@ void read_design(const Context& context, const toml::table& t, Campaign& c) {
         if (node && !allowed) throw InputError(at(context, *node, std::string("campaign.") + key), where);
         return node;
     };
-    if (const toml::node* node = only_in("design", c.mode == CampaignMode::monte_carlo, "only for mode = \"monte-carlo\""))
-        c.design = choice<SampleDesign>(context, *node, "campaign.design", "design", "designs",
-                                        {{"random", SampleDesign::random}, {"lhs", SampleDesign::lhs},
-                                         {"sobol", SampleDesign::sobol}});
-    const bool randomised = c.design != SampleDesign::random;
-    if (randomised) c.replicates = 16;
+    auto* monte_carlo = std::get_if<MonteCarloSettings>(&c.mode_settings);
+    if (const toml::node* node = only_in("design", monte_carlo != nullptr, "only for mode = \"monte-carlo\""))
+        monte_carlo->design = choice<SampleDesign>(context, *node, "campaign.design", "design", "designs",
+                                                   {{"random", SampleDesign::random}, {"lhs", SampleDesign::lhs},
+                                                    {"sobol", SampleDesign::sobol}});
+    const bool randomised = monte_carlo && monte_carlo->design != SampleDesign::random;
+    if (randomised) monte_carlo->replicates = 16;
     if (const toml::node* node = only_in("replicates", randomised, "only for design = \"lhs\" or \"sobol\""))
-        c.replicates = static_cast<int>(integer(context, *node, "campaign.replicates", 2, 10000));
+        monte_carlo->replicates = static_cast<int>(integer(context, *node, "campaign.replicates", 2, 10000));
     if (randomised) {
         const toml::node& runs = *t.get("runs");
-        if (c.runs % c.replicates != 0)
+        if (c.runs % monte_carlo->replicates != 0)
             throw InputError(at(context, runs, "campaign.runs"),
                              std::to_string(c.runs) + " runs are not a multiple of replicates = " +
-                                 std::to_string(c.replicates) + " (each replicate is one design of runs / replicates points)");
-        if (c.runs / c.replicates < 2)
+                                 std::to_string(monte_carlo->replicates) + " (each replicate is one design of runs / replicates points)");
+        if (c.runs / monte_carlo->replicates < 2)
             throw InputError(at(context, runs, "campaign.runs"), "a design needs at least 2 points per replicate");
         if (const toml::node* node = t.get("target_half_width"))
             throw InputError(at(context, *node, "campaign.target_half_width"),
-                             std::string("not with design = \"") + std::string(design_name(c.design)) +
+                             std::string("not with design = \"") + std::string(design_name(monte_carlo->design)) +
                                  "\": a design is sized in advance, its replicates are only complete at the end");
     }
-    const bool sensitivity = c.mode == CampaignMode::sensitivity;
-    only_in("bootstrap_resamples", sensitivity, "only for mode = \"sensitivity\"");
-    only_in("base_samples", sensitivity, "only for mode = \"sensitivity\"");
+    auto* sensitivity = std::get_if<SensitivitySettings>(&c.mode_settings);
+    only_in("bootstrap_resamples", sensitivity != nullptr, "only for mode = \"sensitivity\"");
+    only_in("base_samples", sensitivity != nullptr, "only for mode = \"sensitivity\"");
     if (!sensitivity) return;
     if (const toml::node* node = t.get("target_half_width"))
         throw InputError(at(context, *node, "campaign.target_half_width"),
                          "not in mode = \"sensitivity\": the indices need the whole pick-freeze design");
     const toml::node& base = required(context, t, "campaign", "base_samples");
-    c.base_samples = integer(context, base, "campaign.base_samples", 2, 10000000);
+    sensitivity->base_samples = integer(context, base, "campaign.base_samples", 2, 10000000);
     if (const toml::node* node = t.get("bootstrap_resamples"))
-        c.bootstrap_resamples = integer(context, *node, "campaign.bootstrap_resamples", 1, 100000);
+        sensitivity->bootstrap_resamples = integer(context, *node, "campaign.bootstrap_resamples", 1, 100000);
     const auto inputs = static_cast<long>(uncertain_draw_labels(c).size());
     if (inputs == 0)
         throw InputError(at(context, base, "campaign.base_samples"),
                          "nothing is uncertain: give [inputs] distributions or fault probabilities below 1");
-    if (c.base_samples * (inputs + 2) > 100000000)
+    if (sensitivity->base_samples * (inputs + 2) > 100000000)
         throw InputError(at(context, base, "campaign.base_samples"),
-                         std::to_string(c.base_samples) + " base rows × (" + std::to_string(inputs) +
+                         std::to_string(sensitivity->base_samples) + " base rows × (" + std::to_string(inputs) +
                              " inputs + 2) exceed 100000000 landings per configuration");
-    c.runs = c.base_samples * (inputs + 2);
+    c.runs = sensitivity->base_samples * (inputs + 2);
 }
 
 /// Each stratum's runs from the allocation (once the faults are known); `runs` becomes the largest.
@@ -478,7 +484,7 @@ void read_index_target(const Context& context, const toml::table& t, const std::
                 throw InputError(at(context, *node, prefix + "." + key), "only for first_order_index and total_index");
         return;
     }
-    if (c.mode != CampaignMode::sensitivity)
+    if (!c.in_mode<SensitivitySettings>())
         throw InputError(at(context, *t.get("metric"), prefix + ".metric"),
                          criterion.metric.name + " needs mode = \"sensitivity\"");
     const std::vector<std::string> labels = uncertain_draw_labels(c);
@@ -512,7 +518,7 @@ void read_criterion(const Context& context, const toml::table& t, std::size_t in
     criterion.metric = *parsed;
     // Subset mode samples no runs to take the other metrics over; only it has an estimate.
     const bool subset_metric = criterion.metric.info->kind == MetricKind::subset_estimate;
-    if (subset_metric != (c.mode == CampaignMode::subset) && criterion.metric.info->kind != MetricKind::count)
+    if (subset_metric != c.in_mode<SubsetSettings>() && criterion.metric.info->kind != MetricKind::count)
         throw InputError(at(context, metric, prefix + ".metric"),
                          subset_metric ? "only for mode = \"subset\""
                                        : "not with mode = \"subset\" (it samples no runs; its metrics: "
@@ -639,11 +645,11 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
     if (c.scenario.parameters.run.max_distance_m == 0)
         c.scenario.parameters.run.max_distance_m = c.runway_length_m + c.overrun_margin_m;
     if (const toml::node* inputs = root.get("inputs")) read_inputs(context, *inputs->as_table(), c);
-    if (c.mode == CampaignMode::subset && c.inputs.empty())
+    if (c.in_mode<SubsetSettings>() && c.inputs.empty())
         throw InputError(toml_location(path, campaign, "inputs"),
                          "mode = \"subset\" needs at least one uncertain input (each is a dimension of its space)");
     if (const toml::node* faults = root.get("faults")) {
-        if (c.mode == CampaignMode::subset)
+        if (c.in_mode<SubsetSettings>())
             throw InputError(at(context, *faults, "faults"),
                              "not with mode = \"subset\": it estimates the fault-free overrun probability "
                              "P(stop distance > runway, no fault) and samples no faults (the failure risk: mode = "
@@ -669,7 +675,7 @@ Campaign parse_campaign(const std::string& text_bytes, const std::string& path) 
 }
 
 void require_recorded_runs(const Campaign& campaign, const std::string& command) {
-    if (campaign.mode == CampaignMode::subset)
+    if (campaign.in_mode<SubsetSettings>())
         throw InputError({campaign.file, 0, "campaign.mode"},
                          command + " is not for mode = \"subset\": a subset campaign records no runs (isbs run writes "
                                    "its outputs)");

@@ -79,7 +79,7 @@ bool twin_needs_simulation(const CampaignContext& context, const SampledRun& sam
         twin = {TwinSource::self, r.landing.status, r.landing.stop_distance_m, 0};
         return false;
     }
-    if (context.campaign.mode == CampaignMode::stratified) {
+    if (context.campaign.in_mode<StratifiedSettings>()) {
         twin.source = TwinSource::no_fault_stratum;
         return false;
     }

@@ -24,7 +24,7 @@ std::string RecordChecker::misplaced_field(const RunRecord& r, const SlotAddress
     if (r.run != address.run) return "run: " + std::to_string(r.run) + " in the slot of run " + std::to_string(address.run);
     if (r.stratum != address.stratum) return "stratum: another stratum's record";
     if (r.configuration != address.configuration) return "configuration: another configuration's record";
-    if (campaign_.mode != CampaignMode::importance && r.weight != 1.0) return "weight: not 1 outside importance mode";
+    if (!campaign_.in_mode<ImportanceSettings>() && r.weight != 1.0) return "weight: not 1 outside importance mode";
     for (std::size_t i = 0; i < campaign_.inputs.size(); ++i) {
         const double v = r.inputs[i];
         const auto [low, high] = input_ranges_[i];
@@ -79,7 +79,7 @@ void for_each_record(const Campaign& campaign, const RecordStore& store, long un
     };
     // Stratified twins: the no-fault stratum's landing in the same run and configuration,
     // kept for the range's own no-fault runs (read first) and read where a run lies before them.
-    const bool stratified = campaign.mode == CampaignMode::stratified;
+    const bool stratified = campaign.in_mode<StratifiedSettings>();
     const long first_no_fault = layout.runs_within(0, units_begin);
     std::vector<TwinOutcome> no_fault_stratum;
     if (stratified)

@@ -55,12 +55,12 @@ std::vector<std::string> uncertain_draw_labels(const Campaign& campaign) {
 RunUniforms::RunUniforms(const Campaign& campaign) : campaign_(campaign), draws_(run_draws(campaign)) {
     for (std::size_t i = 0; i < draws_.size(); ++i)
         if (draws_[i].uncertain) uncertain_.push_back(i);
-    if (campaign.mode != CampaignMode::monte_carlo || campaign.design == SampleDesign::random || uncertain_.empty())
-        return;
-    points_per_replicate_ = campaign.runs / campaign.replicates;
-    for (int r = 0; r < campaign.replicates; ++r) {
+    if (!campaign.replicated_design() || uncertain_.empty()) return;
+    const MonteCarloSettings& design = campaign.settings<MonteCarloSettings>();
+    points_per_replicate_ = campaign.runs / design.replicates;
+    for (int r = 0; r < design.replicates; ++r) {
         const std::string replicate = std::to_string(r);
-        if (campaign.design == SampleDesign::lhs)
+        if (design.design == SampleDesign::lhs)
             lhs_.emplace_back(campaign.seed, stream_id("design:lhs:" + replicate), points_per_replicate_,
                               uncertain_.size());
         else
@@ -71,11 +71,11 @@ RunUniforms::RunUniforms(const Campaign& campaign) : campaign_(campaign), draws_
 void RunUniforms::fill(long run, std::span<double> out, std::vector<double>& scratch) const {
     const auto seed = campaign_.seed;
     const std::size_t d = uncertain_.size();
-    if (campaign_.mode == CampaignMode::sensitivity) {
+    if (const auto* sensitivity = campaign_.settings_if<SensitivitySettings>()) {
         // The draws with one value from their stream at the run itself, the uncertain ones from the pick-freeze cell.
         for (std::size_t i = 0; i < draws_.size(); ++i)
             if (!draws_[i].uncertain) out[i] = stream_uniform(seed, draws_[i].stream, run);
-        const PickFreezeCell cell = pick_freeze_cell(run, campaign_.base_samples);
+        const PickFreezeCell cell = pick_freeze_cell(run, sensitivity->base_samples);
         scratch.resize(3 * d);
         const std::span<double> design_point(scratch.data(), 2 * d), point(scratch.data() + 2 * d, d);
         for (std::size_t j = 0; j < d; ++j) {

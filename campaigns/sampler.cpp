@@ -21,9 +21,8 @@ double set_input(const CampaignInput& input, double u, RunSpec& spec) {
 RunSampler::RunSampler(const Campaign& campaign) : campaign_(campaign), uniforms_(campaign) {
     for (const CampaignFault& fault : campaign.faults) {
         const double p = fault.probability;
-        sampling_probability_.push_back(campaign.mode == CampaignMode::importance
-                                            ? std::max(p, std::min(campaign.bias * p, campaign.importance_cap))
-                                            : p);
+        const auto* importance = campaign.settings_if<ImportanceSettings>();
+        sampling_probability_.push_back(importance ? std::max(p, std::min(importance->bias * p, importance->cap)) : p);
     }
 }
 
@@ -52,7 +51,7 @@ void RunSampler::sample(const Stratum& stratum, long run, SampledRun& out) const
             const double q = sampling_probability_[f];
             d.present = u_present < q;
             const double p = fault.probability;
-            if (campaign_.mode == CampaignMode::importance) out.weight *= d.present ? p / q : (1.0 - p) / (1.0 - q);
+            if (campaign_.in_mode<ImportanceSettings>()) out.weight *= d.present ? p / q : (1.0 - p) / (1.0 - q);
         } else {
             d.present = std::find(stratum.forced.begin(), stratum.forced.end(), static_cast<int>(f)) != stratum.forced.end();
         }

@@ -28,7 +28,7 @@ struct SampledRun {
 };
 
 /// Sets one input of `spec` from its uniform u in (0, 1), by its quantile function (the
-/// runway: the category of u, sample_category); returns its value as recorded in
+/// runway: the category of u, CategoricalDistribution::category); returns its value as recorded in
 /// SampledRun::inputs (the runway: the category index).
 double set_input(const CampaignInput& input, double u, RunSpec& spec);
 

@@ -25,10 +25,11 @@ void enumerate(const Campaign& campaign, std::size_t order, std::size_t first, s
 }  // namespace
 
 std::vector<Stratum> campaign_strata(const Campaign& campaign) {
-    if (campaign.mode != CampaignMode::stratified) return {Stratum{{}, 1.0, "all", true, 0}};
+    const auto* stratified = campaign.settings_if<StratifiedSettings>();
+    if (!stratified) return {Stratum{{}, 1.0, "all", true, 0}};
     std::vector<Stratum> strata;
     std::vector<int> chosen;
-    const auto max_order = std::min(static_cast<std::size_t>(campaign.max_order), campaign.faults.size());
+    const auto max_order = std::min(static_cast<std::size_t>(stratified->max_order), campaign.faults.size());
     for (std::size_t order = 0; order <= max_order; ++order) enumerate(campaign, order, 0, chosen, strata);
     return strata;
 }
@@ -62,12 +63,13 @@ std::uint64_t all_faults(const Campaign& campaign) {
 double residual_mass(const Campaign& campaign) { return residual_mass(campaign, all_faults(campaign)); }
 
 double residual_mass(const Campaign& campaign, std::uint64_t relevant) {
-    if (campaign.mode != CampaignMode::stratified) return 0.0;
+    const auto* stratified = campaign.settings_if<StratifiedSettings>();
+    if (!stratified) return 0.0;
     // Σ_{a ≥ 1} P(a relevant present) · P(more than max_order − a of the others present).
     relevant &= all_faults(campaign);
     const std::vector<double> relevant_counts = count_distribution(campaign, relevant);
     const std::vector<double> other_counts = count_distribution(campaign, all_faults(campaign) & ~relevant);
-    const auto max_order = static_cast<long>(campaign.max_order);
+    const auto max_order = static_cast<long>(stratified->max_order);
     double residual = 0.0;
     for (std::size_t a = 1; a < relevant_counts.size(); ++a) {
         double others_beyond = 0.0;  // P(more than max_order − a others)

@@ -28,17 +28,17 @@ double subset_response(const LandingResult& landing) {
 }
 
 double subset_campaign_memory_bytes(const Campaign& campaign) {
-    const auto n = static_cast<double>(campaign.subset.samples_per_level);
+    const auto n = static_cast<double>(campaign.settings<SubsetSettings>().samples_per_level);
     const auto d = static_cast<double>(campaign.inputs.size());
-    const auto kept_levels = static_cast<double>(campaign.configurations.size()) * campaign.subset.max_levels;
+    const auto kept_levels = static_cast<double>(campaign.configurations.size()) * campaign.settings<SubsetSettings>().max_levels;
     const double per_sample = 2 * (d + 1) * sizeof(double) + sizeof(std::size_t) + sizeof(RunSpec) + sizeof(RunOutcome);
     return n * per_sample + kept_levels * n * sizeof(double);
 }
 
 void check_subset_campaign_fits(const Campaign& campaign) {
     check_fits_in_memory({campaign.file, 0, "campaign.samples_per_level"},
-                         "samples_per_level " + std::to_string(campaign.subset.samples_per_level) + " in up to " +
-                             std::to_string(campaign.subset.max_levels) + " levels (max_levels) for " +
+                         "samples_per_level " + std::to_string(campaign.settings<SubsetSettings>().samples_per_level) + " in up to " +
+                             std::to_string(campaign.settings<SubsetSettings>().max_levels) + " levels (max_levels) for " +
                              std::to_string(campaign.configurations.size()) + " configurations",
                          subset_campaign_memory_bytes(campaign), "fewer samples_per_level or max_levels");
 }
@@ -63,7 +63,7 @@ std::vector<SubsetOutcome> run_subset_campaign(const Campaign& campaign, const L
                 if (outcomes[i].landing.status == LandingStatus::numerical_failure) ++result.numerical_failures;
             }
         };
-        result.run = subset_simulation(dimensions, campaign.runway_length_m, response, campaign.subset);
+        result.run = subset_simulation(dimensions, campaign.runway_length_m, response, campaign.settings<SubsetSettings>());
         results.push_back(std::move(result));
     }
     return results;

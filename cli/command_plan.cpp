@@ -49,7 +49,7 @@ int plan_subset(const Campaign& campaign, bool json) {
 
 int run_plan(const PlanOptions& options) {
     const Campaign campaign = load_campaign(options.file);
-    if (campaign.mode == CampaignMode::subset) return plan_subset(campaign, options.json);
+    if (campaign.in_mode<SubsetSettings>()) return plan_subset(campaign, options.json);
     const CampaignPlan plan = plan_campaign(campaign);
     const int threads = threads_or_all_cores(options.threads);
     const WallTimeEstimate time = [&] {
@@ -67,7 +67,7 @@ int run_plan(const PlanOptions& options) {
         return 0;
     }
 
-    std::cout << "campaign " << campaign.name << " (" << mode_name(campaign.mode)
+    std::cout << "campaign " << campaign.name << " (" << mode_name(campaign.mode())
               << (campaign.allocation == RunAllocation::target ? ", allocation target" : "") << ")\n";
     if (campaign.target) {
         std::cout << "target: failure risk upper bound <= " << campaign.target->upper << " per "
@@ -75,7 +75,7 @@ int run_plan(const PlanOptions& options) {
         for (const Configuration c : campaign.target->configurations) std::cout << " " << id(c);
         std::cout << ", if no attributable event occurs\n";
     }
-    if (campaign.mode == CampaignMode::stratified) {
+    if (campaign.in_mode<StratifiedSettings>()) {
         std::cout << "\n" << std::left << std::setw(52) << "stratum" << std::right << std::setw(12) << "weight"
                   << std::setw(12) << "runs" << "  landings in each configuration\n";
         for (const PlannedStratum& s : plan.strata) {
@@ -93,7 +93,7 @@ int run_plan(const PlanOptions& options) {
     for (const ConfigurationPlan& c : plan.configurations) {
         std::cout << std::left << std::setw(20) << id(c.configuration) << std::right << std::setw(14) << c.landings
                   << " landings";
-        if (campaign.mode == CampaignMode::stratified)
+        if (campaign.in_mode<StratifiedSettings>())
             std::cout << "; upper bound if no attributable event: " << std::setprecision(3)
                       << c.zero_event_upper_per_landing << " per landing, " << c.zero_event_upper_per_flight_hour
                       << " per flight hour";

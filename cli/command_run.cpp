@@ -40,7 +40,7 @@ struct RunOptions {
 /// True when this process was such a worker.
 bool worked_for_rank_0(const Campaign& campaign, const CampaignRunOptions& run) {
     if (mpi_size() <= 1) return false;
-    if (campaign.mode == CampaignMode::subset)
+    if (campaign.in_mode<SubsetSettings>())
         throw InputError({campaign.file, 0, "mpirun"},
                          "not for mode = \"subset\": a subset simulation runs in one process from its start (no "
                          "checkpoint, shards or ranks)");
@@ -78,7 +78,7 @@ int run_run(const RunOptions& options) {
     std::optional<ProgressReporter> progress;
     run.started = [&](const CampaignRunStart& start) {
         if (start.started_afresh) std::cerr << "isbs: no checkpoint in " << out << ": starting the campaign afresh\n";
-        if (campaign.mode == CampaignMode::subset) {
+        if (campaign.in_mode<SubsetSettings>()) {
             std::cerr << subset_plan_line(campaign) << "\n";
             return;
         }
@@ -93,7 +93,7 @@ int run_run(const RunOptions& options) {
         std::cout << "isbs: " << out << " is finished; nothing to resume\n";
         return 0;
     case CampaignRunEnd::interrupted:
-        if (campaign.mode == CampaignMode::subset)
+        if (campaign.in_mode<SubsetSettings>())
             std::cerr << "\nisbs: interrupted; a subset campaign keeps no checkpoint (each level grows from the "
                          "last): run it again with isbs run " << options.file << "\n";
         else

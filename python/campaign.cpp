@@ -51,7 +51,7 @@ py::object run_campaign_file(const py::object& path_object, const py::object& ou
         throw py::error_already_set();
     if (result.end == CampaignRunEnd::interrupted)
         interrupt.raise_if_interrupted(
-            campaign->mode == CampaignMode::subset
+            campaign->in_mode<SubsetSettings>()
                 ? "interrupted; a subset campaign keeps no checkpoint (each level grows from the last): run it again"
                 : "interrupted; the finished runs are kept in " + folder +
                       "/checkpoint.bin: continue with run_campaign(..., resume=True)");

@@ -57,7 +57,7 @@ std::string plan_line(const Campaign& campaign, const CampaignPlan& plan) {
         line << (c == 0 ? "" : ", ") << configuration_info(p.configuration).id << " " << p.landings;
     }
     line << ")";
-    if (campaign.mode == CampaignMode::stratified) {
+    if (campaign.in_mode<StratifiedSettings>()) {
         line << "; failure risk upper bound if no attributable event occurs, per flight hour: ";
         for (std::size_t c = 0; c < plan.configurations.size(); ++c) {
             const ConfigurationPlan& p = plan.configurations[c];
@@ -78,12 +78,12 @@ long further_level_landings(const SubsetSettings& s) {
 }  // namespace
 
 long subset_max_landings(const Campaign& campaign) {
-    const SubsetSettings& s = campaign.subset;
+    const SubsetSettings& s = campaign.settings<SubsetSettings>();
     return s.samples_per_level + static_cast<long>(s.max_levels - 1) * further_level_landings(s);
 }
 
 std::string subset_plan_line(const Campaign& campaign) {
-    const SubsetSettings& s = campaign.subset;
+    const SubsetSettings& s = campaign.settings<SubsetSettings>();
     std::ostringstream line;
     line << "plan: subset simulation in " << campaign.configurations.size()
          << (campaign.configurations.size() == 1 ? " configuration" : " configurations") << ", adaptive cost: "

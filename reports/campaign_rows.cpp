@@ -55,7 +55,7 @@ std::vector<double> row_weights(const Campaign& campaign, const std::vector<Stra
     const RecordLayout layout(campaign);
     for (const Row& row : rows) {
         const auto n = static_cast<double>(layout.runs_within(row.stratum, runs_done));
-        if (campaign.mode == CampaignMode::stratified)
+        if (campaign.in_mode<StratifiedSettings>())
             weights.push_back(strata[static_cast<std::size_t>(row.stratum)].weight / n);
         else
             weights.push_back(row.weight / n);
@@ -75,10 +75,10 @@ EventTally::EventTally(const Campaign& campaign, const std::vector<Stratum>& str
                        CombinationScope scope)
     : campaign_(campaign), event_(std::move(event)), scope_(scope) {
     if (campaign.replicated_design()) {
-        replicate_events_.assign(static_cast<std::size_t>(campaign.replicates), 0);
-        replicate_trials_.assign(static_cast<std::size_t>(campaign.replicates), 0);
+        replicate_events_.assign(static_cast<std::size_t>(campaign.replicates()), 0);
+        replicate_trials_.assign(static_cast<std::size_t>(campaign.replicates()), 0);
     }
-    if (campaign.mode != CampaignMode::stratified) return;
+    if (!campaign.in_mode<StratifiedSettings>()) return;
     stratum_index_.assign(strata.size(), -1);
     for (std::size_t s = 0; s < strata.size(); ++s) {
         if (!scope.contains(strata[s].mask)) continue;
@@ -98,7 +98,7 @@ void EventTally::add(const Row& row) {
     if (!scope_.contains(row.fault_mask)) return;
     events_ += event ? 1 : 0;
     CombinationCount* count = nullptr;
-    if (campaign_.mode == CampaignMode::stratified) {
+    if (campaign_.in_mode<StratifiedSettings>()) {
         const long k = stratum_index_[static_cast<std::size_t>(row.stratum)];
         if (k < 0) return;
         count = &counts_[static_cast<std::size_t>(k)];
@@ -112,7 +112,7 @@ void EventTally::add(const Row& row) {
 }
 
 std::vector<CombinationCount> EventTally::counts() const {
-    if (campaign_.mode == CampaignMode::stratified) return counts_;
+    if (campaign_.in_mode<StratifiedSettings>()) return counts_;
     std::vector<CombinationCount> counts;
     for (const auto& [mask, count] : by_mask_) counts.push_back(count);
     return counts;
@@ -144,7 +144,7 @@ ProbabilityEstimate EventTally::estimate(double confidence) const {
     e.probability = estimate.estimate;
     e.ci_low = estimate.low;
     e.ci_high = estimate.high;
-    e.method = campaign_.mode == CampaignMode::stratified
+    e.method = campaign_.in_mode<StratifiedSettings>()
                    ? "stratified, Bonferroni-combined Clopper-Pearson"
                    : "importance sampling grouped by fault combination, Bonferroni-combined Clopper-Pearson";
     return e;
@@ -154,12 +154,12 @@ ProbabilityEstimate EventTally::replicate_estimate(ProbabilityEstimate e) const 
     // Each complete replicate's frequency is an unbiased estimate (every point of a
     // randomised design is uniform); the R are independent: a t-interval.
     std::vector<double> frequencies;
-    const long points = campaign_.runs / campaign_.replicates;
+    const long points = campaign_.runs / campaign_.replicates();
     for (std::size_t r = 0; r < replicate_trials_.size(); ++r)
         if (replicate_trials_[r] == points)
             frequencies.push_back(static_cast<double>(replicate_events_[r]) / static_cast<double>(points));
     const MeanInterval t = mean_interval(frequencies, e.confidence);
-    const std::string design(design_name(campaign_.design));
+    const std::string design(design_name(campaign_.settings<MonteCarloSettings>().design));
     e.probability = frequencies.empty() ? 0.0 : t.mean;
     if (frequencies.size() >= 2 && t.high > t.low) {
         e.ci_low = std::max(0.0, t.low);
@@ -194,7 +194,7 @@ std::vector<CombinationCount> combination_counts(const Campaign& campaign, const
 
 double unsampled_mass(const Campaign& campaign, const std::vector<CombinationCount>& counts,
                       const CombinationScope& scope) {
-    if (campaign.mode == CampaignMode::stratified) return residual_mass(campaign, scope.faults);
+    if (campaign.in_mode<StratifiedSettings>()) return residual_mass(campaign, scope.faults);
     double covered = 0.0;
     for (const CombinationCount& count : counts) covered += count.weight;
     return std::clamp(scope_mass(campaign, scope) - covered, 0.0, 1.0);
@@ -212,7 +212,7 @@ ProbabilityEstimate event_probability(const Campaign& campaign, const std::vecto
     EventTally tally(campaign, strata, event, scope);
     tally.add(rows);
     ProbabilityEstimate e = tally.estimate(confidence);
-    if (campaign.mode != CampaignMode::importance || scope_mass(campaign, scope) == 0.0) return e;
+    if (!campaign.in_mode<ImportanceSettings>() || scope_mass(campaign, scope) == 0.0) return e;
     std::vector<double> ratios;
     std::vector<std::uint8_t> flags;
     for (const Row& row : rows) {

@@ -79,7 +79,7 @@ CampaignRunEnd verdict(const CampaignStatistics& statistics) {
 
 CampaignRunResult run_campaign_into(const Campaign& campaign, const std::string& out,
                                     const CampaignRunOptions& options) {
-    if (campaign.mode == CampaignMode::subset) return run_subset_into(campaign, out, options);
+    if (campaign.in_mode<SubsetSettings>()) return run_subset_into(campaign, out, options);
     std::optional<ShardManifest> shard;
     if (options.shard) {
         shard = shard_manifest(campaign, *options.shard);

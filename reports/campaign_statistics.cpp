@@ -242,7 +242,7 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     s.exceedance = exceedance_curve(campaign, strata, rows, 60);
     s.hazards = hazard_classification(campaign, strata, rows, configuration);
     s.single_failures = single_failure_checks(campaign, rows, s.fault_free_distance_m);
-    if (campaign.mode == CampaignMode::stratified) {
+    if (campaign.in_mode<StratifiedSettings>()) {
         const std::vector<int> sources = source_strata(campaign, strata, configuration);
         for (std::size_t k = 0; k < strata.size(); ++k) {
             StratumSummary st{strata[k].label, strata[k].weight, 0, 0, 0, {}, {}, ""};
@@ -272,7 +272,7 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
 MeanInterval stop_distance_difference(const Campaign& campaign, const Rows& rows, const std::vector<double>& a,
                                       const std::vector<double>& b) {
     if (!campaign.replicated_design()) return paired_mean_difference(a, b, campaign.confidence);
-    std::vector<double> sums(static_cast<std::size_t>(campaign.replicates), 0.0);
+    std::vector<double> sums(static_cast<std::size_t>(campaign.replicates()), 0.0);
     std::vector<long> counts(sums.size(), 0);
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const auto r = static_cast<std::size_t>(campaign.replicate_of(rows[i].run));
@@ -281,7 +281,7 @@ MeanInterval stop_distance_difference(const Campaign& campaign, const Rows& rows
     }
     std::vector<double> means;
     for (std::size_t r = 0; r < sums.size(); ++r)
-        if (counts[r] == campaign.runs / campaign.replicates) means.push_back(sums[r] / static_cast<double>(counts[r]));
+        if (counts[r] == campaign.runs / campaign.replicates()) means.push_back(sums[r] / static_cast<double>(counts[r]));
     MeanInterval interval = mean_interval(means, campaign.confidence);
     interval.n = static_cast<long>(rows.size());
     return interval;
@@ -295,13 +295,14 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vect
     const std::vector<Stratum> strata = campaign_strata(campaign);
     result.residual_mass = residual_mass(campaign);
     for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
-        if (campaign.mode != CampaignMode::sensitivity) {
+        const auto* sensitivity = campaign.settings_if<SensitivitySettings>();
+        if (!sensitivity) {
             result.configurations.push_back(
                 configuration_statistics(campaign, strata, rows[c], runs_done, campaign.configurations[c]));
             continue;
         }
         const Rows independent(rows[c].begin(), rows[c].begin() + std::min<long>(static_cast<long>(rows[c].size()),
-                                                                                  2 * campaign.base_samples));
+                                                                                  2 * sensitivity->base_samples));
         result.configurations.push_back(
             configuration_statistics(campaign, strata, independent, runs_done, campaign.configurations[c]));
         result.configurations.back().sensitivity = sensitivity_analysis(campaign, rows[c], runs_done);

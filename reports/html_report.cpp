@@ -87,14 +87,30 @@ void write_verdict(std::ostream& out, const CampaignStatistics& s) {
     out << "</table>\n";
 }
 
+/// The mode's settings after its name, e.g. ", bias 1000" (the random design and subset: none).
+std::string mode_settings_text(const Campaign& c) {
+    if (const auto* stratified = c.settings_if<StratifiedSettings>())
+        return ", fault combinations up to order " + std::to_string(stratified->max_order);
+    if (const auto* importance = c.settings_if<ImportanceSettings>()) return ", bias " + html_number(importance->bias);
+    if (c.replicated_design())
+        return ", design " + std::string(design_name(c.settings<MonteCarloSettings>().design)) + " in " +
+               std::to_string(c.replicates()) + " independent replicates of " + std::to_string(c.runs / c.replicates()) +
+               " runs (probability and mean intervals: Student-t over the replicates)";
+    if (const auto* sensitivity = c.settings_if<SensitivitySettings>())
+        return ", pick-freeze design of " + std::to_string(sensitivity->base_samples) +
+               " base rows (statistics below: blocks A and B, " + std::to_string(2 * sensitivity->base_samples) +
+               " independent runs)";
+    return "";
+}
+
 /// The runs per configuration: equal per stratum, or allocated to a target.
 std::string runs_text(const Campaign& c) {
-    if (c.mode == CampaignMode::subset)
-        return "adaptive: " + std::to_string(c.subset.samples_per_level) + " landings a level (" +
-               html_number(c.subset.level_probability * 100) + " % of them seed the next level's chains), until the runway "
-               "length is reached or " + std::to_string(c.subset.max_levels) + " levels, per configuration";
+    if (const auto* subset = c.settings_if<SubsetSettings>())
+        return "adaptive: " + std::to_string(subset->samples_per_level) + " landings a level (" +
+               html_number(subset->level_probability * 100) + " % of them seed the next level's chains), until the runway "
+               "length is reached or " + std::to_string(subset->max_levels) + " levels, per configuration";
     if (c.allocation == RunAllocation::equal)
-        return std::to_string(c.runs) + (c.mode == CampaignMode::stratified ? " per stratum" : "") + " per configuration";
+        return std::to_string(c.runs) + (c.in_mode<StratifiedSettings>() ? " per stratum" : "") + " per configuration";
     long total = 0;
     for (const long n : c.stratum_runs) total += n;
     std::string text = std::to_string(total) + " per configuration, allocated to the strata from their weights for a "
@@ -109,18 +125,8 @@ void write_campaign(std::ostream& out, const Campaign& c) {
     out << "<h2 id=campaign>Campaign</h2>\n<table>"
         << "<tr><th>file</th><td><code>" << xml_escape(c.file) << "</code> <span class=dim>(hash " << c.file_hash
         << ")</span></td></tr><tr><th>scenario</th><td>" << xml_escape(c.scenario.name) << "</td></tr><tr><th>seed</th><td>"
-        << c.seed << "</td></tr><tr><th>mode</th><td>" << mode_name(c.mode)
-        << (c.mode == CampaignMode::stratified ? ", fault combinations up to order " + std::to_string(c.max_order) : "")
-        << (c.mode == CampaignMode::importance ? ", bias " + html_number(c.bias) : "")
-        << (c.replicated_design() ? ", design " + std::string(design_name(c.design)) + " in " +
-                                        std::to_string(c.replicates) + " independent replicates of " +
-                                        std::to_string(c.runs / c.replicates) +
-                                        " runs (probability and mean intervals: Student-t over the replicates)"
-                                  : "")
-        << (c.mode == CampaignMode::sensitivity ? ", pick-freeze design of " + std::to_string(c.base_samples) +
-                                                      " base rows (statistics below: blocks A and B, " +
-                                                      std::to_string(2 * c.base_samples) + " independent runs)"
-                                                : "")
+        << c.seed << "</td></tr><tr><th>mode</th><td>" << mode_name(c.mode())
+        << mode_settings_text(c)
         << "</td></tr><tr><th>runs</th><td>"
         << runs_text(c) << "</td></tr>"
         << "<tr><th>configurations</th><td>";
@@ -254,7 +260,7 @@ void write_statistics(std::ostream& out, const Campaign& campaign, const Campaig
            "configuration) without any fault, its twin, stops on the runway; the failure risk and the hazard classes "
            "count only attributable outcomes.</p>\n<p class=dim>Intervals: " << html_number(campaign.confidence * 100, 3) << " %, "
         << (s.configurations.empty() ? "" : s.configurations.front().overrun.method)
-        << (campaign.mode == CampaignMode::stratified ? "; residual mass of combinations not enumerated " +
+        << (campaign.in_mode<StratifiedSettings>() ? "; residual mass of combinations not enumerated " +
                                                             html_number(s.residual_mass) + " (added to every upper bound)"
                                                       : "")
         << ". Runs that did not stop count as overruns; a stop-distance statistic marked ≥ is a lower bound, because "
@@ -390,7 +396,7 @@ void write_worst_runs(std::ostream& out, const Campaign& campaign, const std::ve
         const std::string stratum = strata[static_cast<std::size_t>(w.row->stratum)].label;
         std::string command = "isbs replay " + campaign.file + " --run " + std::to_string(w.row->run) + " --config " +
                               config_id(configuration);
-        if (campaign.mode == CampaignMode::stratified) command += " --stratum " + stratum;
+        if (campaign.in_mode<StratifiedSettings>()) command += " --stratum " + stratum;
         const Parameters plant = run_plant(campaign, w.row->stratum, w.row->run);  // its own sampled plant
         TraceRecorder trace(plant);
         const RunRecord record =
@@ -401,7 +407,7 @@ void write_worst_runs(std::ostream& out, const Campaign& campaign, const std::ve
                 faults += (faults.empty() ? "" : ", ") + campaign.faults[f].name + " @ " +
                           html_number(record.faults[f].onset_s) + " s";
         out << "<h3>Run " << w.row->run << ", " << config_id(configuration)
-            << (campaign.mode == CampaignMode::stratified ? ", stratum " + stratum : "") << ": "
+            << (campaign.in_mode<StratifiedSettings>() ? ", stratum " + stratum : "") << ": "
             << (w.row->censored ? "≥ " : "") << html_number(w.row->stop_distance_m) << " m, " << status_name(w.row->status)
             << "</h3>\n<p>Fault-free twin: "
             << (std::isnan(w.row->twin_stop_distance_m) ? std::string("not needed")
@@ -448,13 +454,13 @@ void write_html_report(std::ostream& out, const Campaign& campaign, const std::v
     write_head(out, campaign);
     out << "<p class=dim>Sections: <a href=\"#verdict\">verdict</a> · <a href=\"#campaign\">campaign</a> · "
            "<a href=\"#statistics\">statistics</a> · "
-        << (campaign.mode == CampaignMode::sensitivity ? "<a href=\"#sensitivity\">sensitivity</a> · " : "")
+        << (campaign.in_mode<SensitivitySettings>() ? "<a href=\"#sensitivity\">sensitivity</a> · " : "")
         << "<a href=\"#plots\">plots</a> · <a href=\"#worst\">worst runs</a> · "
            "<a href=\"#provenance\">provenance</a></p>\n";
     write_verdict(out, statistics);
     write_campaign(out, campaign);
     write_statistics(out, campaign, statistics);
-    if (campaign.mode == CampaignMode::sensitivity) write_sensitivity_section(out, campaign, statistics);
+    if (campaign.in_mode<SensitivitySettings>()) write_sensitivity_section(out, campaign, statistics);
     write_plots(out, campaign, statistics, rows);
     write_worst_runs(out, campaign, rows, worst_runs);
     write_provenance(out, provenance);

@@ -16,7 +16,7 @@ nlohmann::ordered_json plan_json(const Campaign& campaign, const CampaignPlan& p
     nlohmann::ordered_json j;
     j["campaign"] = campaign.name;
     j["file"] = campaign.file;
-    j["mode"] = mode_name(campaign.mode);
+    j["mode"] = mode_name(campaign.mode());
     j["allocation"] = campaign.allocation == RunAllocation::target ? "target" : "equal";
     if (campaign.target) {
         nlohmann::ordered_json configurations = nlohmann::ordered_json::array();
@@ -61,10 +61,10 @@ nlohmann::ordered_json plan_json(const Campaign& campaign, const CampaignPlan& p
 }
 
 nlohmann::ordered_json subset_plan_json(const Campaign& campaign) {
-    const SubsetSettings& s = campaign.subset;
+    const SubsetSettings& s = campaign.settings<SubsetSettings>();
     nlohmann::ordered_json j{{"campaign", campaign.name},
                              {"file", campaign.file},
-                             {"mode", mode_name(campaign.mode)},
+                             {"mode", mode_name(campaign.mode())},
                              {"samples_per_level", s.samples_per_level},
                              {"level_probability", s.level_probability},
                              {"max_levels", s.max_levels},

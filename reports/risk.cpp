@@ -55,7 +55,7 @@ std::vector<HazardClass> hazard_classification(const Campaign& campaign, const s
 std::vector<SingleFailureCheck> single_failure_checks(const Campaign& campaign, const Rows& rows,
                                                       double fault_free_distance_m) {
     std::vector<SingleFailureCheck> checks;
-    const bool paired = campaign.mode == CampaignMode::stratified;
+    const bool paired = campaign.in_mode<StratifiedSettings>();
     for (std::size_t f = 0; f < campaign.faults.size(); ++f) {
         SingleFailureCheck check;
         check.fault = campaign.faults[f].name;

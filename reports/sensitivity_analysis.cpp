@@ -28,7 +28,8 @@ double block_variance(const std::vector<double>& y, long n) {
 
 std::vector<OutputSensitivity> sensitivity_analysis(const Campaign& campaign, const Rows& rows, long runs_done) {
     const std::size_t inputs = uncertain_draw_labels(campaign).size();
-    const long n = campaign.base_samples;
+    const SensitivitySettings& design = campaign.settings<SensitivitySettings>();
+    const long n = design.base_samples;
     std::vector<OutputSensitivity> result;
     for (const std::string& output : sensitivity_output_names()) {
         OutputSensitivity s{output, {}, 0, ""};
@@ -57,7 +58,7 @@ std::vector<OutputSensitivity> sensitivity_analysis(const Campaign& campaign, co
             continue;
         }
         s.indices = sobol_indices_with_bootstrap(
-            y, inputs, {campaign.bootstrap_resamples, campaign.confidence, campaign.seed});
+            y, inputs, {design.bootstrap_resamples, campaign.confidence, campaign.seed});
         result.push_back(s);
     }
     return result;

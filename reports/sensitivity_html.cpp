@@ -57,14 +57,15 @@ void write_output(std::ostream& out, const OutputSensitivity& o, const std::vect
 
 void write_sensitivity_section(std::ostream& out, const Campaign& campaign, const CampaignStatistics& statistics) {
     const std::vector<std::string> inputs = uncertain_draw_labels(campaign);
+    const SensitivitySettings& design = campaign.settings<SensitivitySettings>();
     out << "<h2 id=sensitivity>Sensitivity: Sobol' indices</h2>\n<p>A pick-freeze design of N = "
-        << campaign.base_samples << " base rows over the d = " << inputs.size() << " uncertain inputs, N (d + 2) = "
+        << design.base_samples << " base rows over the d = " << inputs.size() << " uncertain inputs, N (d + 2) = "
         << campaign.runs << " landings per configuration. The first-order index S<sub>i</sub> is the share of the "
            "output's variance that x<sub>i</sub> explains alone (Martinez's estimator: the correlation of f(B) and "
            "f(A<sub>B</sub><sup>(i)</sup>)); the total index S<sub>Ti</sub> adds every interaction of x<sub>i</sub> "
            "(Jansen's estimator). Intervals: "
         << html_number(campaign.confidence * 100, 3) << " % percentile bootstrap over the base rows ("
-        << campaign.bootstrap_resamples
+        << design.bootstrap_resamples
         << " resamples). A total index near 0 means the input can be fixed at any value without changing the output's "
            "variance; S<sub>Ti</sub> − S<sub>i</sub> is what it does through interactions. Runs that did not stop "
            "enter <code>stop_distance_m</code> at the distance where they ended (a lower bound). Faults enter through "

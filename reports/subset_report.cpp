@@ -30,8 +30,8 @@ void write_subset_section(std::ostream& out, const Campaign& campaign, const Cam
     out << "<h2 id=subset>Subset simulation</h2>\n<p>P(stop distance &gt; " << html_number(campaign.runway_length_m)
         << " m, no fault) by subset simulation (Au &amp; Beck 2001): every uncertain input is one standard normal "
            "dimension, taken to its distribution by its quantile function; levels of "
-        << campaign.subset.samples_per_level << " landings each, thresholds at conditional probability "
-        << html_number(campaign.subset.level_probability)
+        << campaign.settings<SubsetSettings>().samples_per_level << " landings each, thresholds at conditional probability "
+        << html_number(campaign.settings<SubsetSettings>().level_probability)
         << ", component-wise modified Metropolis chains; landings that do not stop count as exceeding.</p>\n"
            "<p><b>P̂ is an estimate with an estimated coefficient of variation, not a confidence bound.</b> The CoV "
            "formula δ = √(Σ δ<sub>ℓ</sub>²) neglects the correlation between levels, so it is a lower bound on the "

@@ -90,7 +90,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                      {"file_hash", campaign.file_hash},
                      {"scenario", campaign.scenario.name},
                      {"seed", campaign.seed},
-                     {"mode", std::string(mode_name(campaign.mode))},
+                     {"mode", std::string(mode_name(campaign.mode()))},
                      {"runs", campaign.runs},
                      {"runs_done", s.runs_done},
                      {"configurations", configurations},
@@ -98,28 +98,28 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                      {"flight_hours_per_landing", campaign.flight_hours},
                      {"major_factor", campaign.major_factor},
                      {"confidence", campaign.confidence}};
-    if (campaign.mode == CampaignMode::stratified) {
-        j["campaign"]["max_order"] = campaign.max_order;
+    if (const auto* stratified = campaign.settings_if<StratifiedSettings>()) {
+        j["campaign"]["max_order"] = stratified->max_order;
         j["campaign"]["residual_mass"] = s.residual_mass;
     }
-    if (campaign.mode == CampaignMode::importance) j["campaign"]["bias"] = campaign.bias;
+    if (const auto* importance = campaign.settings_if<ImportanceSettings>()) j["campaign"]["bias"] = importance->bias;
     if (campaign.replicated_design()) {  // absent: the random design
-        j["campaign"]["design"] = std::string(design_name(campaign.design));
-        j["campaign"]["replicates"] = campaign.replicates;
+        j["campaign"]["design"] = std::string(design_name(campaign.settings<MonteCarloSettings>().design));
+        j["campaign"]["replicates"] = campaign.replicates();
     }
     const std::vector<std::string> uncertain = uncertain_draw_labels(campaign);
-    if (campaign.mode == CampaignMode::sensitivity)
+    if (const auto* sensitivity = campaign.settings_if<SensitivitySettings>())
         j["campaign"]["sensitivity"] = {
-            {"base_samples", campaign.base_samples},
+            {"base_samples", sensitivity->base_samples},
             {"inputs", uncertain},
-            {"bootstrap_resamples", campaign.bootstrap_resamples},
+            {"bootstrap_resamples", sensitivity->bootstrap_resamples},
             {"estimators", "first order: Martinez (correlation of f(B) and f(A_B^i)); total: Jansen"},
             {"statistics_over", "blocks A and B (2N independent runs); the A_B^i runs repeat their inputs"}};
-    if (campaign.mode == CampaignMode::subset)
-        j["campaign"]["subset"] = {{"samples_per_level", campaign.subset.samples_per_level},
-                                   {"level_probability", campaign.subset.level_probability},
-                                   {"max_levels", campaign.subset.max_levels},
-                                   {"proposal_half_width", campaign.subset.proposal_half_width}};
+    if (const auto* subset = campaign.settings_if<SubsetSettings>())
+        j["campaign"]["subset"] = {{"samples_per_level", subset->samples_per_level},
+                                   {"level_probability", subset->level_probability},
+                                   {"max_levels", subset->max_levels},
+                                   {"proposal_half_width", subset->proposal_half_width}};
     j["provenance"] = {{"version", provenance.version},         {"git_commit", provenance.git_commit},
                        {"compiler", provenance.compiler},       {"host", provenance.host},
                        {"started_utc", provenance.started_utc}, {"threads", provenance.threads},
@@ -231,7 +231,7 @@ Json summary_json(const Campaign& campaign, const CampaignStatistics& s, const P
                                   {"ci_low", p.exceedance.ci_low},
                                   {"ci_high", p.exceedance.ci_high}});
         cj["stop_distance_exceedance"] = exceedance;
-        if (campaign.mode == CampaignMode::sensitivity) {
+        if (campaign.in_mode<SensitivitySettings>()) {
             cj["sensitivity"] = sensitivity_json(c.sensitivity, uncertain);
             Json variance = Json::object();
             for (const OutputSensitivity& o : c.sensitivity) variance[o.output] = o.variance;

@@ -29,8 +29,7 @@ WallTimeEstimate estimate_wall_time(const Campaign& campaign, int threads, const
     Campaign sample = campaign;
     sample.allocation = RunAllocation::equal;
     sample.target.reset();
-    sample.design = SampleDesign::random;
-    sample.replicates = 1;
+    if (sample.in_mode<MonteCarloSettings>()) sample.mode_settings = MonteCarloSettings{};  // random design
     const auto strata_count = static_cast<long>(campaign_strata(campaign).size());
     sample.runs = std::min(std::max(kSampleRuns, (kSampleLandings + strata_count - 1) / strata_count), campaign.runs);
     apply_allocation(sample);

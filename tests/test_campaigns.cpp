@@ -176,13 +176,11 @@ TEST_CASE("stratified and importance estimates agree with plain Monte Carlo with
           "[campaigns][estimators]") {
     Campaign mc = load_campaign(test_campaign("estimators.toml"));
     Campaign stratified = mc;
-    stratified.mode = CampaignMode::stratified;
-    stratified.max_order = 3;
+    stratified.mode_settings = StratifiedSettings{.max_order = 3};
     stratified.runs = 45;  // 8 strata × 45 = 360 landings, as many as plain Monte Carlo
     apply_allocation(stratified);
     Campaign importance = mc;
-    importance.mode = CampaignMode::importance;
-    importance.bias = 1.5;
+    importance.mode_settings = ImportanceSettings{.bias = 1.5};
     apply_allocation(importance);
 
     const auto plain = run_in_process(mc, 2).statistics.configurations.front();
@@ -209,8 +207,7 @@ TEST_CASE("stratified and importance estimates agree with plain Monte Carlo with
 TEST_CASE("stratified strata carry exact weights and the residual mass is what they leave out",
           "[campaigns][strata]") {
     Campaign c = load_campaign(test_campaign("estimators.toml"));
-    c.mode = CampaignMode::stratified;
-    c.max_order = 1;
+    c.mode_settings = StratifiedSettings{.max_order = 1};
     const auto strata = campaign_strata(c);
     REQUIRE(strata.size() == 4);
     CHECK(strata[0].label == "no-fault");

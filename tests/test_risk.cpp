@@ -15,7 +15,7 @@ namespace {
 
 Campaign monte_carlo_campaign() {
     Campaign c;
-    c.mode = CampaignMode::monte_carlo;
+    c.mode_settings = MonteCarloSettings{};
     c.runway_length_m = 2000;
     c.flight_hours = 2;
     c.confidence = 0.95;
