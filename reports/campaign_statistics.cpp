@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <span>
 
 #include "engine.h"
 #include "paired_difference.h"
@@ -243,7 +244,7 @@ ConfigurationStatistics configuration_statistics(const Campaign& campaign, const
     s.exceedance = exceedance_curve(campaign, strata, rows, 60);
     s.hazards = hazard_classification(campaign, strata, rows, configuration);
     s.single_failures = single_failure_checks(campaign, rows, s.fault_free_distance_m);
-    if (campaign.mode == CampaignMode::stratified) {
+    if (campaign.in_mode<StratifiedSettings>()) {
         const std::vector<int> sources = source_strata(campaign, strata, configuration);
         for (std::size_t k = 0; k < strata.size(); ++k) {
             StratumSummary st{strata[k].label, strata[k].weight, 0, 0, 0, {}, {}, ""};
@@ -275,31 +276,31 @@ CampaignStatistics campaign_statistics(const Campaign& campaign, const std::vect
     result.runs_done = runs_done;
     const std::vector<Stratum> strata = campaign_strata(campaign);
     result.residual_mass = residual_mass(campaign);
+    // Sensitivity mode: the statistics and comparisons are over blocks A and B, its 2N independent runs.
+    const auto* sensitivity = campaign.settings_if<SensitivitySettings>();
+    const auto independent = [&](const Rows& r) {
+        const auto blocks_ab = sensitivity ? static_cast<std::size_t>(2 * sensitivity->base_samples) : r.size();
+        const auto n = std::min(r.size(), blocks_ab);
+        return std::span<const Row>(r).first(n);
+    };
     for (std::size_t c = 0; c < campaign.configurations.size(); ++c) {
-        if (campaign.mode != CampaignMode::sensitivity) {
+        if (!sensitivity) {
             result.configurations.push_back(
                 configuration_statistics(campaign, strata, rows[c], runs_done, campaign.configurations[c]));
             continue;
         }
-        const Rows independent(rows[c].begin(), rows[c].begin() + std::min<long>(static_cast<long>(rows[c].size()),
-                                                                                  2 * campaign.base_samples));
-        result.configurations.push_back(
-            configuration_statistics(campaign, strata, independent, runs_done, campaign.configurations[c]));
+        const std::span<const Row> blocks = independent(rows[c]);
+        result.configurations.push_back(configuration_statistics(campaign, strata, Rows(blocks.begin(), blocks.end()),
+                                                                 runs_done, campaign.configurations[c]));
         result.configurations.back().sensitivity = sensitivity_analysis(campaign, rows[c], runs_done);
     }
 
-    // Sensitivity mode compares over blocks A and B alone, its independent runs (as its other statistics).
-    const auto independent = [&](const Rows& r) {
-        const long n = campaign.mode == CampaignMode::sensitivity ? std::min<long>(static_cast<long>(r.size()), 2 * campaign.base_samples)
-                                                                   : static_cast<long>(r.size());
-        return Rows(r.begin(), r.begin() + n);
-    };
     for (std::size_t a = 0; a < rows.size(); ++a)
         for (std::size_t b = a + 1; b < rows.size(); ++b) {
             PairedComparison p;
             p.a = campaign.configurations[a];
             p.b = campaign.configurations[b];
-            const Rows rows_a = independent(rows[a]), rows_b = independent(rows[b]);
+            const std::span<const Row> rows_a = independent(rows[a]), rows_b = independent(rows[b]);
             for (std::size_t i = 0; i < rows_a.size(); ++i) {
                 p.only_a_overruns += rows_a[i].overrun && !rows_b[i].overrun ? 1 : 0;
                 p.only_b_overruns += rows_b[i].overrun && !rows_a[i].overrun ? 1 : 0;

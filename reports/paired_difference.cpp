@@ -20,8 +20,8 @@ MeanInterval around(double mean, double se, const Distribution& distribution, do
     return {mean, mean - half_width, mean + half_width, pairs};
 }
 
-MeanInterval replicate_means(const Campaign& campaign, const Rows& a, const Rows& b) {
-    std::vector<double> sums(static_cast<std::size_t>(campaign.replicates), 0.0);
+MeanInterval replicate_means(const Campaign& campaign, std::span<const Row> a, std::span<const Row> b) {
+    std::vector<double> sums(static_cast<std::size_t>(campaign.replicates()), 0.0);
     std::vector<long> counts(sums.size(), 0);
     for (std::size_t i = 0; i < a.size(); ++i) {
         const auto r = static_cast<std::size_t>(campaign.replicate_of(a[i].run));
@@ -30,21 +30,24 @@ MeanInterval replicate_means(const Campaign& campaign, const Rows& a, const Rows
     }
     std::vector<double> means;
     for (std::size_t r = 0; r < sums.size(); ++r)
-        if (counts[r] == campaign.runs / campaign.replicates) means.push_back(sums[r] / static_cast<double>(counts[r]));
+        if (counts[r] == campaign.runs / campaign.replicates())
+            means.push_back(sums[r] / static_cast<double>(counts[r]));
     MeanInterval interval = mean_interval(means, campaign.confidence);
     interval.n = static_cast<long>(a.size());
     return interval;
 }
 
 /// The differences a − b of each stratum's runs.
-std::vector<std::vector<double>> differences_by_stratum(const std::vector<Stratum>& strata, const Rows& a, const Rows& b) {
+std::vector<std::vector<double>> differences_by_stratum(const std::vector<Stratum>& strata, std::span<const Row> a,
+                                                        std::span<const Row> b) {
     std::vector<std::vector<double>> by_stratum(strata.size());
     for (std::size_t i = 0; i < a.size(); ++i)
         by_stratum[static_cast<std::size_t>(a[i].stratum)].push_back(a[i].stop_distance_m - b[i].stop_distance_m);
     return by_stratum;
 }
 
-MeanInterval stratified(const Campaign& campaign, const std::vector<Stratum>& strata, const Rows& a, const Rows& b) {
+MeanInterval stratified(const Campaign& campaign, const std::vector<Stratum>& strata, std::span<const Row> a,
+                        std::span<const Row> b) {
     const std::vector<std::vector<double>> by_stratum = differences_by_stratum(strata, a, b);
     double total_weight = 0.0;
     for (std::size_t s = 0; s < strata.size(); ++s)
@@ -72,7 +75,7 @@ MeanInterval stratified(const Campaign& campaign, const std::vector<Stratum>& st
     return around(mean, std::sqrt(variance), t, campaign.confidence, pairs);
 }
 
-MeanInterval self_normalised(const Campaign& campaign, const Rows& a, const Rows& b) {
+MeanInterval self_normalised(const Campaign& campaign, std::span<const Row> a, std::span<const Row> b) {
     const auto pairs = static_cast<long>(a.size());
     double total = 0.0, weighted_sum = 0.0;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -93,9 +96,9 @@ MeanInterval self_normalised(const Campaign& campaign, const Rows& a, const Rows
 }  // namespace
 
 MeanInterval paired_stop_distance_difference(const Campaign& campaign, const std::vector<Stratum>& strata,
-                                             const Rows& a, const Rows& b) {
-    if (campaign.mode == CampaignMode::stratified) return stratified(campaign, strata, a, b);
-    if (campaign.mode == CampaignMode::importance) return self_normalised(campaign, a, b);
+                                             std::span<const Row> a, std::span<const Row> b) {
+    if (campaign.in_mode<StratifiedSettings>()) return stratified(campaign, strata, a, b);
+    if (campaign.in_mode<ImportanceSettings>()) return self_normalised(campaign, a, b);
     if (campaign.replicated_design()) return replicate_means(campaign, a, b);
     std::vector<double> da, db;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -108,10 +111,10 @@ MeanInterval paired_stop_distance_difference(const Campaign& campaign, const std
 }
 
 std::vector<StratumDifference> stratum_stop_distance_differences(const Campaign& campaign,
-                                                                 const std::vector<Stratum>& strata, const Rows& a,
-                                                                 const Rows& b) {
+                                                                 const std::vector<Stratum>& strata,
+                                                                 std::span<const Row> a, std::span<const Row> b) {
     std::vector<StratumDifference> result;
-    if (campaign.mode != CampaignMode::stratified) return result;
+    if (!campaign.in_mode<StratifiedSettings>()) return result;
     const std::vector<std::vector<double>> by_stratum = differences_by_stratum(strata, a, b);
     for (std::size_t s = 0; s < strata.size(); ++s) {
         if (by_stratum[s].empty()) continue;

@@ -25,13 +25,13 @@
 namespace isbs {
 
 MeanInterval paired_stop_distance_difference(const Campaign& campaign, const std::vector<Stratum>& strata,
-                                             const Rows& a, const Rows& b);
+                                             std::span<const Row> a, std::span<const Row> b);
 
 /// Stratified mode: each sampled stratum's own mean difference (given exactly its
 /// faults: what one configuration buys over the other when they occur) with its
 /// Student-t interval, NaN bounds below two runs; empty in the other modes.
 std::vector<StratumDifference> stratum_stop_distance_differences(const Campaign& campaign,
-                                                                 const std::vector<Stratum>& strata, const Rows& a,
-                                                                 const Rows& b);
+                                                                 const std::vector<Stratum>& strata,
+                                                                 std::span<const Row> a, std::span<const Row> b);
 
 }  // namespace isbs

@@ -38,7 +38,7 @@ void add_pairs(Rows& a, Rows& b, int stratum, std::initializer_list<double> diff
 TEST_CASE("paired difference, stratified: the stratum-weighted mean with a Satterthwaite t-interval",
           "[statistics][comparison]") {
     Campaign campaign;
-    campaign.mode = CampaignMode::stratified;
+    campaign.mode_settings = StratifiedSettings{};
     campaign.confidence = 0.95;
     const std::vector<Stratum> strata = {{{}, 0.9, "no-fault", false, 0}, {{0}, 0.1, "a", false, 1}};
     Rows a, b;
@@ -48,7 +48,8 @@ TEST_CASE("paired difference, stratified: the stratum-weighted mean with a Satte
     CHECK(d.mean == Approx(0.9 * 2 + 0.1 * 12));  // 3, where the rows' own mean is 6
     const double variance = 0.81 * 1 / 3 + 0.01 * 8 / 2;  // Σ (W_s/ΣW)² s_s²/n_s = 0.31
     const double df = variance * variance / (0.27 * 0.27 / 2 + 0.04 * 0.04 / 1);
-    const double t = boost::math::quantile(boost::math::complement(boost::math::students_t_distribution<double>(df), 0.025));
+    const boost::math::students_t_distribution<double> t_df(df);
+    const double t = boost::math::quantile(boost::math::complement(t_df, 0.025));
     CHECK(d.high - d.mean == Approx(t * std::sqrt(variance)));
     CHECK(d.mean - d.low == Approx(t * std::sqrt(variance)));
     CHECK(d.n == 5);
@@ -64,10 +65,10 @@ TEST_CASE("paired difference, stratified: the stratum-weighted mean with a Satte
     }
 }
 
-TEST_CASE("paired difference, importance: the self-normalised weighted mean with its delta-method interval",
+TEST_CASE("paired difference, importance: the self-normalised mean with its delta-method interval",
           "[statistics][comparison]") {
     Campaign campaign;
-    campaign.mode = CampaignMode::importance;
+    campaign.mode_settings = ImportanceSettings{};
     campaign.confidence = 0.95;
     Rows a, b;
     add_pairs(a, b, 0, {1}, 2.0);
@@ -89,12 +90,14 @@ TEST_CASE("paired difference, plain sampling: fewer than two pairs give no inter
     CHECK(std::isnan(d.low));
 }
 
-TEST_CASE("paired difference of a stratified campaign: the fleet's mean, not the forced faults'", "[campaign][comparison]") {
+TEST_CASE("paired difference of a stratified campaign: the fleet's mean, not the forced faults'",
+          "[campaign][comparison]") {
     // tests/campaigns/attribution.toml forces each fault into its own stratum: the rows'
     // own mean difference of isbs and isbs+central is about 133 m (the sheared-pump
     // strata), the mean over landings, where faults occur at 1e-4 and 1e-3, under 1 m.
     const std::string out = isbs::test::make_temp_dir();
-    REQUIRE(isbs::test::run_isbs("run " + isbs::test::test_campaign("attribution.toml") + " --out " + out).exit_code <= 1);
+    const auto run = isbs::test::run_isbs("run " + isbs::test::test_campaign("attribution.toml") + " --out " + out);
+    REQUIRE(run.exit_code <= 1);
     const auto summary = nlohmann::json::parse(isbs::test::read_text(out + "/summary.json"));
     const auto& d = summary["comparisons"][0]["stop_distance_difference_m"];
     CHECK(std::abs(d["mean"].get<double>()) < 1.0);
